@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(vawt_test_common INTERFACE)
+target_include_directories(vawt_test_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_compile_definitions(vawt_test_common INTERFACE
+  VAWT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  VAWT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+target_link_libraries(vawt_test_common INTERFACE GTest::gtest GTest::gtest_main)
+
+# vawt_test(<module> <kind> SOURCES ...): one executable per module and kind, its tests labelled
+# with the kind (unit, verification, regression) plus any extra LABELS (e.g. slow).
+function(vawt_test module kind)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
+  set(target vawt_test_${module}_${kind})
+  add_executable(${target} ${ARG_SOURCES})
+  target_link_libraries(${target} PRIVATE vawt_test_common ${ARG_DEPS} vawt::warnings)
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  gtest_discover_tests(${target} TEST_PREFIX "${module}.${kind}."
+                       PROPERTIES LABELS "${kind};${module};${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+                       DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(geometry)
+add_subdirectory(section)

@@ -1,0 +1,1 @@
+vawt_test(core unit SOURCES unit_core.cpp DEPS vawt::core)
