@@ -1,0 +1,402 @@
+#include "beam/beam_model.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "beam/saddle_solver.hpp"
+#include "core/error.hpp"
+#include "core/quadrature.hpp"
+
+namespace vawt::beam {
+
+using core::InputError;
+using core::NumericalError;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+section::SectionProperties BeamModel::section_at(double s) const {
+  section::SectionProperties p = sections.at(s / length());
+  if (!options.mass_offset) p.x_alpha = 0.0;
+  return p;
+}
+
+namespace {
+
+/// Node arc lengths: nodes on every breakpoint of the path when the mesh is fine enough, elements
+/// shared among the smooth pieces in proportion to their length (largest remainder).
+std::vector<double> make_mesh(const geometry::BladePath& path, int n) {
+  std::vector<double> cuts{0.0};
+  for (double b : path.breakpoints())
+    cuts.push_back(b);
+  cuts.push_back(path.length());
+  const auto pieces = static_cast<int>(cuts.size()) - 1;
+  std::vector<int> count(static_cast<std::size_t>(pieces), 0);
+  if (n >= 2 * pieces) {
+    std::vector<double> exact(count.size());
+    int used = 0;
+    for (std::size_t k = 0; k < count.size(); ++k) {
+      exact[k] = n * (cuts[k + 1] - cuts[k]) / path.length();
+      count[k] = std::max(1, static_cast<int>(std::floor(exact[k])));
+      used += count[k];
+    }
+    std::vector<std::size_t> order(count.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return exact[a] - count[a] > exact[b] - count[b];
+    });
+    for (std::size_t i = 0; used < n; i = (i + 1) % order.size(), ++used)
+      ++count[order[i]];
+    for (std::size_t i = 0; used > n; i = (i + 1) % order.size()) {
+      if (count[order[order.size() - 1 - i]] > 1) {
+        --count[order[order.size() - 1 - i]];
+        --used;
+      }
+    }
+    // Mirror-symmetric pieces (the usual blade) get equal counts, the remainder going to the
+    // middle piece, so that the mesh is symmetric about mid-span.
+    if (count.size() % 2 == 1) {
+      const std::size_t mid = count.size() / 2;
+      for (std::size_t k = 0; k < mid; ++k) {
+        const std::size_t j = count.size() - 1 - k;
+        const double lk = cuts[k + 1] - cuts[k];
+        const double lj = cuts[j + 1] - cuts[j];
+        if (std::abs(lk - lj) <= 1e-12 * path.length() && count[k] != count[j]) {
+          const int low = std::min(count[k], count[j]);
+          count[mid] += count[k] + count[j] - 2 * low;
+          count[k] = count[j] = low;
+        }
+      }
+    }
+  } else {
+    cuts = {0.0, path.length()};
+    count = {n};
+  }
+  std::vector<double> s{0.0};
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    for (int e = 1; e <= count[k]; ++e) {
+      s.push_back(cuts[k] + (cuts[k + 1] - cuts[k]) * e / count[k]);
+    }
+  }
+  s.back() = path.length();
+  return s;
+}
+
+/// Z_FF of SPEC §2.2 (compliance, negative definite).
+Mat6 z_ff(const section::SectionProperties& p) {
+  const double e = p.semichord() * p.x_n;
+  const double a0 = 1.0 / (1.0 - e * e * p.EA / p.EI_edge);
+  Mat6 Z = Mat6::Zero();
+  Z(kQ1, kQ1) = -1.0 / p.GA_flat;
+  Z(kM1, kM1) = -a0 / p.EI_edge;
+  Z(kQ2, kQ2) = -1.0 / p.GA_edge;
+  Z(kM2, kM2) = -1.0 / p.EI_flat;
+  Z(kTau, kTau) = -a0 / p.EA;
+  Z(kM3, kM3) = -1.0 / p.GJ;
+  Z(kM1, kTau) = e * a0 / p.EI_edge;
+  Z(kTau, kM1) = e * a0 / p.EI_edge;
+  return Z;
+}
+
+/// Z_FD of SPEC §2.2 (rows: equations 2.7a-f, columns: u chi1 v chi2 w alpha).
+Mat6 z_fd(double kappa) {
+  Mat6 Z = Mat6::Zero();
+  Z(0, kChi2) = -1.0;
+  Z(0, kW) = kappa;
+  Z(1, kAlpha) = kappa;
+  Z(2, kChi1) = 1.0;
+  Z(4, kU) = -kappa;
+  Z(5, kChi1) = -kappa;
+  return Z;
+}
+
+struct Inertia {
+  Mat6 M;     ///< section mass matrix [kg/m ...]
+  Mat6 C1;    ///< Coriolis per unit Omega
+  Mat6 KD1;   ///< softening per unit Omega^2
+  Vec6 fss1;  ///< steady centrifugal f_ss per unit Omega^2 (eq. 2.19 with the v entry)
+};
+
+/// Section inertia matrices of SPEC §2.4.
+Inertia section_inertia(const section::SectionProperties& p, const geometry::PathPoint& pt,
+                        bool thesis44) {
+  const double m = p.mass;
+  const double b = p.semichord();
+  const double bx = b * p.x_alpha;
+  const double br2 = b * b * p.r_alpha * p.r_alpha;
+  const double sp = std::sin(pt.phi);
+  const double cp = std::cos(pt.phi);
+  Inertia I;
+  I.M.setZero();
+  I.M(0, 0) = 1.0;
+  I.M(0, 5) = -bx;
+  I.M(5, 0) = -bx;
+  I.M(1, 1) = bx * bx + br2;
+  I.M(1, 4) = bx;
+  I.M(4, 1) = bx;
+  I.M(2, 2) = 1.0;
+  I.M(3, 3) = (thesis44 ? (1.0 - p.lambda * p.lambda) : (1.0 - p.lambda)) * br2;
+  I.M(4, 4) = 1.0;
+  I.M(5, 5) = bx * bx + br2;
+  I.M *= m;
+
+  I.C1.setZero();
+  I.C1(0, 2) = 2.0 * sp;
+  I.C1(1, 2) = -2.0 * bx * cp;
+  I.C1(1, 3) = br2 * sp;
+  I.C1(2, 0) = -2.0 * sp;
+  I.C1(2, 1) = 2.0 * bx * cp;
+  I.C1(2, 4) = 2.0 * cp;
+  I.C1(2, 5) = 2.0 * bx * sp;
+  I.C1(3, 1) = -br2 * sp;
+  I.C1(3, 5) = br2 * cp;
+  I.C1(4, 2) = -2.0 * cp;
+  I.C1(5, 2) = -2.0 * bx * sp;
+  I.C1(5, 3) = -br2 * cp;
+  I.C1 *= m;
+
+  // K_D = -T^T P T: T maps yD to the mass-centre displacement, P = I - j j^T in <e1, e2, e3>.
+  Eigen::Matrix<double, 3, 6> T = Eigen::Matrix<double, 3, 6>::Zero();
+  T(0, kU) = 1.0;
+  T(0, kAlpha) = -bx;
+  T(1, kV) = 1.0;
+  T(2, kChi1) = bx;
+  T(2, kW) = 1.0;
+  Eigen::Matrix3d P;
+  P << sp * sp, 0.0, -sp * cp,  //
+      0.0, 1.0, 0.0,            //
+      -sp * cp, 0.0, cp * cp;
+  I.KD1 = -m * T.transpose() * P * T;
+  if (thesis44) I.KD1(3, 3) = -m * bx * bx;
+
+  I.fss1 << pt.r * sp, -bx * pt.r * cp, -bx, 0.0, -pt.r * cp, -bx * pt.r * sp;
+  I.fss1 *= m;
+  return I;
+}
+
+class Assembler {
+ public:
+  Assembler(Eigen::Index rows, Eigen::Index cols) : rows_(rows), cols_(cols) {}
+  void add(Eigen::Index r0, Eigen::Index c0, const Mat6& block) {
+    if (r0 < 0 || c0 < 0) return;
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 6; ++j) {
+        if (block(i, j) != 0.0) trip_.emplace_back(r0 + i, c0 + j, block(i, j));
+      }
+    }
+  }
+  SparseMatrix finish() {
+    SparseMatrix A(rows_, cols_);
+    A.setFromTriplets(trip_.begin(), trip_.end());
+    return A;
+  }
+
+ private:
+  Eigen::Index rows_, cols_;
+  std::vector<Eigen::Triplet<double>> trip_;
+};
+
+Eigen::Index d_index(int node, int n_elem) {
+  return (node == 0 || node == n_elem) ? -1 : 6 * static_cast<Eigen::Index>(node - 1);
+}
+Eigen::Index f_index(int node) {
+  return 6 * static_cast<Eigen::Index>(node);
+}
+
+void assemble_tension_stiffening(BeamModel& model) {
+  const int n = model.elements();
+  const auto& rule = core::gauss_legendre(model.options.gauss_points);
+  Assembler kdd(model.nD(), model.nD());
+  for (int e = 0; e < n; ++e) {
+    const double h =
+        model.s_node[static_cast<std::size_t>(e + 1)] - model.s_node[static_cast<std::size_t>(e)];
+    for (std::size_t q = 0; q < rule.points.size(); ++q) {
+      const double xi = rule.points[q];
+      const double w = rule.weights[q] * 0.5 * h;
+      const double N[2] = {0.5 * (1.0 - xi), 0.5 * (1.0 + xi)};
+      const double tau = N[0] * model.tau0_node1(e) + N[1] * model.tau0_node1(e + 1);
+      for (int i = 0; i < 2; ++i) {
+        for (int j = 0; j < 2; ++j) {
+          Mat6 B = Mat6::Zero();
+          B(kChi1, kChi1) = w * N[i] * N[j] * tau;
+          B(kChi2, kChi2) = w * N[i] * N[j] * tau;
+          kdd.add(d_index(e + i, n), d_index(e + j, n), B);
+        }
+      }
+    }
+  }
+  model.KDD1 = kdd.finish();
+}
+
+}  // namespace
+
+BeamModel build_beam_model(geometry::BladePathPtr path, section::SectionTable sections,
+                           const BeamOptions& options) {
+  if (options.elements < 2) {
+    throw InputError("structure.mesh_elements", std::to_string(options.elements),
+                     "at least 2 elements");
+  }
+  if (options.gauss_points < 2 || options.gauss_points > 8) {
+    throw InputError("structure.gauss_points", std::to_string(options.gauss_points),
+                     "2 to 8 quadrature points per element");
+  }
+  BeamModel model;
+  model.path = std::move(path);
+  model.sections = std::move(sections);
+  model.options = options;
+  model.s_node = make_mesh(*model.path, options.elements);
+  for (double s : model.s_node)
+    model.node_point.push_back(model.path->at(s));
+
+  const int n = model.elements();
+  const auto& rule = core::gauss_legendre(options.gauss_points);
+  Assembler kff(model.nF(), model.nF()), kfd(model.nF(), model.nD());
+  Assembler mass(model.nD(), model.nD()), cor(model.nD(), model.nD()), kd(model.nD(), model.nD());
+  model.f_ss1 = Eigen::VectorXd::Zero(model.nD());
+  Eigen::VectorXd lumped_mass_for_tension = Eigen::VectorXd::Zero(n + 1);
+  bool uniform_mass = true;
+  const double mass0 = model.section_at(0.0).mass;
+
+  for (int e = 0; e < n; ++e) {
+    const double s0 = model.s_node[static_cast<std::size_t>(e)];
+    const double h = model.s_node[static_cast<std::size_t>(e + 1)] - s0;
+    for (std::size_t q = 0; q < rule.points.size(); ++q) {
+      const double xi = rule.points[q];
+      const double w = rule.weights[q] * 0.5 * h;
+      const double s = s0 + 0.5 * (1.0 + xi) * h;
+      const geometry::PathPoint pt = model.path->at(s);
+      const section::SectionProperties sp = model.section_at(s);
+      if (std::abs(sp.mass - mass0) > 1e-12 * mass0) uniform_mass = false;
+      model.blade_mass += w * sp.mass;
+      const Mat6 Zff = z_ff(sp);
+      const Mat6 Zfd = z_fd(pt.kappa);
+      const Inertia in = section_inertia(sp, pt, options.thesis_inertia44);
+      const double N[2] = {0.5 * (1.0 - xi), 0.5 * (1.0 + xi)};
+      const double dN[2] = {-1.0 / h, 1.0 / h};
+      for (int i = 0; i < 2; ++i) {
+        const Eigen::Index Fi = f_index(e + i);
+        const Eigen::Index Di = d_index(e + i, n);
+        for (int j = 0; j < 2; ++j) {
+          const Eigen::Index Fj = f_index(e + j);
+          const Eigen::Index Dj = d_index(e + j, n);
+          const double nn = w * N[i] * N[j];
+          kff.add(Fi, Fj, nn * Zff);
+          kfd.add(Fi, Dj, w * N[i] * (dN[j] * Mat6::Identity() + N[j] * Zfd));
+          mass.add(Di, Dj, nn * in.M);
+          cor.add(Di, Dj, nn * in.C1);
+          kd.add(Di, Dj, nn * in.KD1);
+        }
+        if (Di >= 0) model.f_ss1.segment<6>(Di) -= w * N[i] * in.fss1;
+      }
+    }
+  }
+  model.K_FF = kff.finish();
+  model.K_FD = kfd.finish();
+  model.M = mass.finish();
+  model.C1 = cor.finish();
+  model.KD1 = kd.finish();
+
+  // Pre-tension per unit Omega^2.
+  const geometry::TroposkienParameters* tropo = model.path->troposkien();
+  TensionModel tm = options.tension;
+  if (tm == TensionModel::kAuto) {
+    tm = (tropo != nullptr && uniform_mass) ? TensionModel::kClosedForm : TensionModel::kStatic;
+  }
+  if (tm == TensionModel::kClosedForm && tropo == nullptr) {
+    throw InputError("structure.tension", "closed_form",
+                     "'static' or 'auto': the closed-form tension exists only for an exact "
+                     "troposkien path");
+  }
+  model.tension_used = tm;
+  model.KDD1 = SparseMatrix(model.nD(), model.nD());
+  model.tau0_node1.resize(n + 1);
+  if (tm == TensionModel::kClosedForm) {
+    const double h_half = 0.5 * model.path->height();
+    for (int i = 0; i <= n; ++i) {
+      model.tau0_node1(i) = model.section_at(model.s_node[static_cast<std::size_t>(i)]).mass *
+                            geometry::troposkien_tension_per_mass_omega2(
+                                *tropo, h_half, model.node_point[static_cast<std::size_t>(i)].r);
+    }
+  } else {
+    const StaticSolution st = solve_static(model, 1.0, {false, false});
+    for (int i = 0; i <= n; ++i)
+      model.tau0_node1(i) = st.yF(6 * i + kTau);
+  }
+  assemble_tension_stiffening(model);
+  return model;
+}
+
+SparseMatrix rotating_stiffness(const BeamModel& model, double omega, const StiffnessTerms& terms) {
+  SparseMatrix K(model.nD(), model.nD());
+  const double w2 = omega * omega;
+  // Sum with both patterns always present so that the sparsity pattern does not depend on omega.
+  K = (terms.softening ? w2 : 0.0) * model.KD1 + (terms.stiffening ? w2 : 0.0) * model.KDD1;
+  return K;
+}
+
+SparseMatrix saddle_point(const BeamModel& model, const SparseMatrix& Kd) {
+  const Eigen::Index nF = model.nF();
+  const Eigen::Index nD = model.nD();
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(
+      static_cast<std::size_t>(model.K_FF.nonZeros() + 2 * model.K_FD.nonZeros() + Kd.nonZeros()));
+  for (int k = 0; k < model.K_FF.outerSize(); ++k) {
+    for (SparseMatrix::InnerIterator it(model.K_FF, k); it; ++it) {
+      t.emplace_back(it.row(), it.col(), it.value());
+    }
+  }
+  for (int k = 0; k < model.K_FD.outerSize(); ++k) {
+    for (SparseMatrix::InnerIterator it(model.K_FD, k); it; ++it) {
+      t.emplace_back(it.row(), nF + it.col(), it.value());
+      t.emplace_back(nF + it.col(), it.row(), it.value());
+    }
+  }
+  for (int k = 0; k < Kd.outerSize(); ++k) {
+    for (SparseMatrix::InnerIterator it(Kd, k); it; ++it) {
+      t.emplace_back(nF + it.row(), nF + it.col(), it.value());
+    }
+  }
+  SparseMatrix S(nF + nD, nF + nD);
+  S.setFromTriplets(t.begin(), t.end());
+  return S;
+}
+
+StaticSolution solve_static(const BeamModel& model, double omega, const StiffnessTerms& terms,
+                            const Eigen::VectorXd& extra_load) {
+  const Eigen::Index nF = model.nF();
+  const Eigen::Index nD = model.nD();
+  const double w2 = omega * omega;
+  SaddlePointSolver solver(model);
+  solver.factorize({terms.softening ? w2 : 0.0, terms.stiffening ? w2 : 0.0},
+                   "static solution at Omega = " + core::format_number(omega) + " rad/s");
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nF + nD);
+  rhs.tail(nD) = w2 * model.f_ss1;
+  if (extra_load.size() == nD) rhs.tail(nD) += extra_load;
+  const Eigen::VectorXd x = solver.solve(rhs);
+  if (!x.allFinite()) {
+    throw NumericalError("static solution: non-finite displacements at Omega = " +
+                         core::format_number(omega) + " rad/s");
+  }
+  const int n = model.elements();
+  StaticSolution out;
+  out.yF = x.head(nF);
+  out.yD = Eigen::VectorXd::Zero(6 * (n + 1));
+  out.yD.segment(6, nD) = x.tail(nD);
+  return out;
+}
+
+Eigen::MatrixXd condensed_stiffness_dense(const BeamModel& model, const SparseMatrix& Kd) {
+  const Eigen::MatrixXd Kff = Eigen::MatrixXd(model.K_FF);
+  const Eigen::MatrixXd Kfd = Eigen::MatrixXd(model.K_FD);
+  const Eigen::MatrixXd X = (-Kff).ldlt().solve(Kfd);  // -K_FF is SPD
+  Eigen::MatrixXd K = Eigen::MatrixXd(Kd) + Kfd.transpose() * X;
+  return 0.5 * (K + K.transpose());
+}
+
+double axial_stress(const section::SectionProperties& p, double tau, double M1, double M2, double x,
+                    double y) {
+  return p.youngs_modulus * (tau / p.EA - M1 * x / p.EI_edge + M2 * y / p.EI_flat);
+}
+
+}  // namespace vawt::beam

@@ -1,0 +1,199 @@
+#include "modal/campbell.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <memory>
+
+#ifdef VAWT_HAVE_OPENMP
+#include <omp.h>
+#endif
+
+#include "core/error.hpp"
+#include "core/units.hpp"
+#include "modal/detail/hungarian.hpp"
+
+namespace vawt::modal {
+
+std::vector<double> sweep_speeds(double rpm_min, double rpm_max, double rpm_step) {
+  std::vector<double> out;
+  const auto n = static_cast<long>(std::floor((rpm_max - rpm_min) / rpm_step + 1e-9));
+  for (long k = 0; k <= n; ++k)
+    out.push_back(rpm_min + static_cast<double>(k) * rpm_step);
+  return out;
+}
+
+namespace {
+/// M x for a complex x on the interior (D) dofs, with the real sparse M.
+Eigen::VectorXcd mass_times(const beam::BeamModel& model, const Eigen::VectorXcd& x_full) {
+  const Eigen::Index nD = model.nD();
+  Eigen::VectorXcd out(nD);
+  out.real() = model.M * x_full.segment(6, nD).real();
+  out.imag() = model.M * x_full.segment(6, nD).imag();
+  return out;
+}
+double mac_with(const Eigen::VectorXcd& a, const Eigen::VectorXcd& Ma, const Eigen::VectorXcd& b,
+                const Eigen::VectorXcd& Mb) {
+  const std::complex<double> ab = a.dot(Mb);  // a^H M b
+  return std::norm(ab) / (a.dot(Ma).real() * b.dot(Mb).real());
+}
+}  // namespace
+
+double mac(const beam::BeamModel& model, const Eigen::VectorXcd& a, const Eigen::VectorXcd& b) {
+  const Eigen::Index nD = model.nD();
+  return mac_with(a.segment(6, nD), mass_times(model, a), b.segment(6, nD), mass_times(model, b));
+}
+
+ModeLabel label_mode(const beam::BeamModel& model, const Eigen::VectorXcd& shape) {
+  const int n = model.elements();
+  const double L = model.length();
+  // Lumped (row-sum) masses per node and component from the consistent mass matrix diagonal.
+  Eigen::VectorXd mdiag = Eigen::VectorXd::Zero(6 * (n + 1));
+  mdiag.segment(6, model.nD()) = model.M.diagonal();
+  const int comps[4] = {beam::kU, beam::kV, beam::kW, beam::kAlpha};
+  const double parity_sign[6] = {+1.0, -1.0, +1.0, -1.0, -1.0, +1.0};  // u chi1 v chi2 w alpha
+  ModeLabel lab;
+  double total = 0.0;
+  for (int c = 0; c < 4; ++c) {
+    double e = 0.0;
+    for (int i = 0; i <= n; ++i)
+      e += mdiag(6 * i + comps[c]) * std::norm(shape(6 * i + comps[c]));
+    lab.share[c] = e;
+    total += e;
+  }
+  int best = 0;
+  for (int c = 0; c < 4; ++c) {
+    lab.share[c] /= total;
+    if (lab.share[c] > lab.share[best]) best = c;
+  }
+  static const char* kFamily[4] = {"flatwise", "edgewise", "axial", "torsional"};
+  lab.family = kFamily[best];
+  // Parity: correlate each component with its mirror image s -> L - s. On a mesh symmetric about
+  // mid-span the mirror of node i is node N - i; otherwise interpolate linearly.
+  const auto& sn = model.s_node;
+  std::vector<int> mirror_k(static_cast<std::size_t>(n + 1));
+  std::vector<double> mirror_w(mirror_k.size());
+  for (int i = 0; i <= n; ++i) {
+    const double s = L - sn[static_cast<std::size_t>(i)];
+    if (std::abs(sn[static_cast<std::size_t>(n - i)] - s) <= 1e-12 * L) {
+      mirror_k[static_cast<std::size_t>(i)] = std::min(n - i, n - 1);
+      mirror_w[static_cast<std::size_t>(i)] = n - i == n ? 1.0 : 0.0;
+      continue;
+    }
+    auto it = std::upper_bound(sn.begin() + 1, sn.end() - 1, s);
+    const auto k = static_cast<int>(it - sn.begin()) - 1;
+    mirror_k[static_cast<std::size_t>(i)] = k;
+    mirror_w[static_cast<std::size_t>(i)] =
+        (s - sn[static_cast<std::size_t>(k)]) /
+        (sn[static_cast<std::size_t>(k + 1)] - sn[static_cast<std::size_t>(k)]);
+  }
+  std::complex<double> corr = 0.0;
+  double norm = 0.0;
+  for (int i = 0; i <= n; ++i) {
+    const int k = mirror_k[static_cast<std::size_t>(i)];
+    const double w = mirror_w[static_cast<std::size_t>(i)];
+    for (int c = 0; c < 6; ++c) {
+      const double m = mdiag(6 * i + c);
+      const std::complex<double> x = shape(6 * i + c);
+      const std::complex<double> xm = (1.0 - w) * shape(6 * k + c) + w * shape(6 * (k + 1) + c);
+      corr += m * parity_sign[c] * x * std::conj(xm);
+      norm += m * std::norm(x);
+    }
+  }
+  lab.parity = norm > 0.0 ? corr.real() / norm : 0.0;
+  lab.symmetry = lab.parity > 0.5 ? "symmetric" : (lab.parity < -0.5 ? "antisymmetric" : "mixed");
+  return lab;
+}
+
+CampbellResult campbell_sweep(const beam::BeamModel& model, const CampbellSettings& settings) {
+  CampbellResult out;
+  out.rpm = sweep_speeds(settings.rpm_min, settings.rpm_max, settings.rpm_step);
+  const auto ns = static_cast<long>(out.rpm.size());
+  std::vector<ModalResult> results(out.rpm.size());
+  std::vector<std::vector<std::string>> labels(out.rpm.size());
+  ModalSettings ms = settings.modal;
+  ms.modes = settings.modal.modes + settings.extra_modes;
+
+  std::exception_ptr failure;
+#ifdef VAWT_HAVE_OPENMP
+  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+#pragma omp parallel num_threads(threads)
+#endif
+  {
+    std::unique_ptr<SparseModalSolver> solver;
+    if (!settings.dense) solver = std::make_unique<SparseModalSolver>(model);
+#ifdef VAWT_HAVE_OPENMP
+#pragma omp for schedule(static)
+#endif
+    for (long k = 0; k < ns; ++k) {
+      try {
+        const double omega = core::rpm_to_rad_s(out.rpm[static_cast<std::size_t>(k)]);
+        ModalResult& r = results[static_cast<std::size_t>(k)];
+        r = settings.dense ? solve_dense(model, omega, ms) : solver->solve(omega, ms);
+        for (const Mode& m : r.modes) {
+          labels[static_cast<std::size_t>(k)].push_back(label_mode(model, m.shape).text());
+        }
+      } catch (...) {
+#ifdef VAWT_HAVE_OPENMP
+#pragma omp critical
+#endif
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+
+  const int nt = settings.modal.modes;
+  for (const auto& r : results) {
+    if (static_cast<int>(r.modes.size()) < nt) {
+      throw core::NumericalError("Campbell sweep: only " + std::to_string(r.modes.size()) +
+                                 " modes converged at " +
+                                 core::format_number(core::rad_s_to_rpm(r.rotor_speed)) + " rpm, " +
+                                 std::to_string(nt) + " wanted");
+    }
+  }
+  out.tracked.resize(static_cast<std::size_t>(nt));
+  std::vector<Eigen::VectorXcd> prev(static_cast<std::size_t>(nt));
+  for (long k = 0; k < ns; ++k) {
+    const ModalResult& r = results[static_cast<std::size_t>(k)];
+    std::vector<int> pick(static_cast<std::size_t>(nt));
+    std::vector<double> conf(static_cast<std::size_t>(nt), 1.0);
+    if (k == 0) {
+      for (int j = 0; j < nt; ++j)
+        pick[static_cast<std::size_t>(j)] = j;
+    } else {
+      const auto nc = static_cast<Eigen::Index>(r.modes.size());
+      const Eigen::Index nD = model.nD();
+      std::vector<Eigen::VectorXcd> cand(static_cast<std::size_t>(nc)), Mcand(cand.size());
+      for (std::size_t c = 0; c < cand.size(); ++c) {
+        cand[c] = r.modes[c].shape.segment(6, nD);
+        Mcand[c] = mass_times(model, r.modes[c].shape);
+      }
+      Eigen::MatrixXd macs(nt, nc);
+      for (int j = 0; j < nt; ++j) {
+        const Eigen::VectorXcd a = prev[static_cast<std::size_t>(j)].segment(6, nD);
+        const Eigen::VectorXcd Ma = mass_times(model, prev[static_cast<std::size_t>(j)]);
+        for (Eigen::Index c = 0; c < nc; ++c) {
+          macs(j, c) = mac_with(a, Ma, cand[static_cast<std::size_t>(c)],
+                                Mcand[static_cast<std::size_t>(c)]);
+        }
+      }
+      pick = detail::min_cost_assignment(1.0 - macs.array());
+      for (int j = 0; j < nt; ++j)
+        conf[static_cast<std::size_t>(j)] = macs(j, pick[static_cast<std::size_t>(j)]);
+    }
+    for (int j = 0; j < nt; ++j) {
+      const Mode& m = r.modes[static_cast<std::size_t>(pick[static_cast<std::size_t>(j)])];
+      TrackedMode& t = out.tracked[static_cast<std::size_t>(j)];
+      t.omega.push_back(m.omega);
+      t.damping.push_back(m.damping_ratio);
+      t.confidence.push_back(conf[static_cast<std::size_t>(j)]);
+      t.label.push_back(labels[static_cast<std::size_t>(k)]
+                              [static_cast<std::size_t>(pick[static_cast<std::size_t>(j)])]);
+      prev[static_cast<std::size_t>(j)] = m.shape;
+    }
+  }
+  return out;
+}
+
+}  // namespace vawt::modal

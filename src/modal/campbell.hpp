@@ -1,0 +1,68 @@
+#pragma once
+/// \file
+/// Campbell (fan) diagrams: modal solves over a range of rotor speeds, mode tracking across speeds
+/// and mode labels (SPEC.md §2.5, thesis Figs. 2.5, 2.9).
+///
+/// Tracking: the modes at one speed are matched to those at the previous speed by the optimal
+/// assignment (Hungarian algorithm) that maximizes the total mass-weighted modal assurance
+/// criterion MAC(a, b) = |a^H M b|^2 / (a^H M a b^H M b). The tracking confidence of a step is the
+/// MAC of the chosen pair (1: same shape). A few extra modes are solved at every speed so that a
+/// tracked mode can be followed across a crossing with a mode above the wanted set.
+///
+/// Labels: the dominant family by kinetic-energy share (flatwise u, edgewise v, axial w, torsional
+/// alpha) and the symmetry of the physical deformation about the mid-span (equator) plane: under
+/// that mirror u, v, alpha keep their sign at s -> L - s and w, chi1, chi2 flip it (e3 reverses,
+/// rotations are pseudovectors).
+///
+/// Usage:
+///   vawt::modal::CampbellSettings cs; cs.rpm_min = 0; cs.rpm_max = 120; cs.rpm_step = 1;
+///   vawt::modal::CampbellResult res = vawt::modal::campbell_sweep(model, cs);
+#include <string>
+#include <vector>
+
+#include "modal/eigen_solver.hpp"
+
+namespace vawt::modal {
+
+struct CampbellSettings {
+  double rpm_min = 0.0;    ///< first rotor speed [rpm]
+  double rpm_max = 120.0;  ///< last rotor speed [rpm]
+  double rpm_step = 1.0;   ///< speed step [rpm]
+  ModalSettings modal;     ///< modal.modes = number of tracked modes
+  int extra_modes = 2;     ///< solved above the tracked set to follow crossings [-]
+  bool dense = false;      ///< use the dense reference solver (small meshes only)
+  int threads = 0;         ///< OpenMP threads for the speed loop (0: OpenMP default)
+};
+
+struct TrackedMode {
+  std::vector<double> omega;       ///< natural frequency per speed [rad/s]
+  std::vector<double> damping;     ///< damping ratio per speed [-]
+  std::vector<double> confidence;  ///< MAC with the previous speed's shape (1 at the first) [-]
+  std::vector<std::string> label;  ///< label per speed
+};
+
+struct CampbellResult {
+  std::vector<double> rpm;           ///< rotor speeds [rpm]
+  std::vector<TrackedMode> tracked;  ///< one per tracked mode, numbered by frequency at rpm_min
+};
+
+/// The rotor speeds of a sweep, rpm_min to rpm_max inclusive (within round-off) by rpm_step.
+std::vector<double> sweep_speeds(double rpm_min, double rpm_max, double rpm_step);
+
+/// Runs the sweep. Results do not depend on the thread count (each speed is solved independently
+/// and deterministically; tracking runs serially afterwards).
+CampbellResult campbell_sweep(const beam::BeamModel& model, const CampbellSettings& settings);
+
+/// Mass-weighted MAC of two shapes (full 6(N+1) node vectors) [-].
+double mac(const beam::BeamModel& model, const Eigen::VectorXcd& a, const Eigen::VectorXcd& b);
+
+struct ModeLabel {
+  std::string family;              ///< "flatwise", "edgewise", "axial" or "torsional"
+  std::string symmetry;            ///< "symmetric", "antisymmetric" or "mixed"
+  double share[4] = {0, 0, 0, 0};  ///< kinetic-energy share of u, v, w, alpha [-]
+  double parity = 0.0;             ///< +1 symmetric ... -1 antisymmetric [-]
+  std::string text() const { return family + " " + symmetry; }
+};
+ModeLabel label_mode(const beam::BeamModel& model, const Eigen::VectorXcd& shape);
+
+}  // namespace vawt::modal

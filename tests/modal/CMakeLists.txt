@@ -1,0 +1,3 @@
+vawt_test(modal unit SOURCES unit_modal.cpp DEPS vawt::modal)
+vawt_test(modal verification SOURCES verification_straight_beam.cpp verification_engine.cpp
+          DEPS vawt::modal)

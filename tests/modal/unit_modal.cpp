@@ -1,0 +1,62 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+#include "modal/detail/hungarian.hpp"
+#include "modal/resonance.hpp"
+#include "test_util.hpp"
+
+using namespace vawt;
+
+TEST(Hungarian, MatchesBruteForceOnRandomMatrices) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 1 + trial % 6;
+    const int m = n + trial % 3;
+    Eigen::MatrixXd c(n, m);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < m; ++j)
+        c(i, j) = u(rng);
+    const auto a = modal::detail::min_cost_assignment(c);
+    double cost = 0.0;
+    std::vector<int> used;
+    for (int i = 0; i < n; ++i) {
+      cost += c(i, a[static_cast<std::size_t>(i)]);
+      used.push_back(a[static_cast<std::size_t>(i)]);
+    }
+    std::sort(used.begin(), used.end());
+    EXPECT_TRUE(std::adjacent_find(used.begin(), used.end()) == used.end());
+    // brute force over injections
+    std::vector<int> cols(static_cast<std::size_t>(m));
+    std::iota(cols.begin(), cols.end(), 0);
+    double best = 1e300;
+    do {
+      double s = 0.0;
+      for (int i = 0; i < n; ++i)
+        s += c(i, cols[static_cast<std::size_t>(i)]);
+      best = std::min(best, s);
+    } while (std::next_permutation(cols.begin(), cols.end()));
+    EXPECT_NEAR(cost, best, 1e-12);
+  }
+}
+
+TEST(Resonance, MarginsAndFlags) {
+  // rotor 1 Hz, two blades: a 2.05 Hz mode is 2.5 % from 2P (and from the blade-passing 2P)
+  const auto rows = modal::resonance_table({2.05, 3.5, 7.0}, 1.0, 2, 6, 10.0);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0].nearest_n, 2);
+  EXPECT_NEAR(rows[0].margin_percent, 2.5, 1e-12);
+  EXPECT_EQ(rows[0].nearest_bp_n, 2);
+  EXPECT_TRUE(rows[0].flagged);
+  // 3.5 Hz: 16.7 % from 3P, 12.5 % from 4P (margins are relative to the harmonic)
+  EXPECT_NEAR(rows[1].margin_percent, 12.5, 1e-12);
+  EXPECT_EQ(rows[1].nearest_n, 4);
+  EXPECT_FALSE(rows[1].flagged);
+  EXPECT_EQ(rows[2].nearest_n, 6);
+  EXPECT_NEAR(rows[2].margin_percent, 100.0 / 6.0, 1e-12);
+  EXPECT_EQ(rows[2].nearest_bp_n, 8);  // 7 Hz against 2, 4, 6, 8 ... P: 6P and 8P tie; 1/8 < 1/6
+  EXPECT_NEAR(rows[2].bp_margin_percent, 12.5, 1e-12);
+}

@@ -1,0 +1,90 @@
+// The sparse shift-invert engine against the dense reference, and the structure of the
+// spectrum (SPEC.md §2.5).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/units.hpp"
+#include "modal/campbell.hpp"
+#include "modal/eigen_solver.hpp"
+#include "models.hpp"
+#include "test_util.hpp"
+
+using namespace vawt;
+
+TEST(Engine, SparseEqualsDenseReference) {
+  // All terms on, x_alpha and x_n from the shell (every coupling present), 50.6 rpm.
+  const beam::BeamModel m = test::sandia_shell_model(24);
+  modal::ModalSettings ms;
+  ms.modes = 10;
+  ms.tolerance = 1e-13;
+  const double omega = core::rpm_to_rad_s(50.6);
+  for (bool coriolis : {false, true}) {
+    ms.coriolis = coriolis;
+    modal::SparseModalSolver solver(m);
+    const modal::ModalResult sp = solver.solve(omega, ms);
+    const modal::ModalResult de = modal::solve_dense(m, omega, ms);
+    ASSERT_EQ(sp.modes.size(), de.modes.size());
+    for (std::size_t i = 0; i < sp.modes.size(); ++i) {
+      // issue: 1e-8 relative
+      EXPECT_LT(std::abs(sp.modes[i].lambda - de.modes[i].lambda),
+                1e-8 * std::abs(de.modes[i].lambda))
+          << "mode " << i + 1 << " coriolis " << coriolis;
+      // same shape (MAC 1 to round-off of the dense solver)
+      EXPECT_GT(modal::mac(m, sp.modes[i].shape, de.modes[i].shape), 1.0 - 1e-8);
+    }
+  }
+}
+
+TEST(Engine, UndampedEigenvaluesArePurelyImaginary) {
+  const beam::BeamModel m = test::sandia_shell_model(368);
+  modal::ModalSettings ms;
+  ms.modes = 10;
+  modal::SparseModalSolver solver(m);
+  for (double rpm : {0.0, 25.0, 50.6, 120.0}) {
+    const modal::ModalResult r = solver.solve(core::rpm_to_rad_s(rpm), ms);
+    for (const auto& mode : r.modes) {
+      EXPECT_LT(std::abs(mode.lambda.real()), 1e-8 * std::abs(mode.lambda)) << rpm << " rpm";
+      EXPECT_LT(std::abs(mode.damping_ratio), 1e-8);
+    }
+  }
+}
+
+TEST(Engine, ShiftDoesNotChangeTheAnswer) {
+  // A real shift sigma changes only the operator (A - sigma E)^-1 E, not the eigenvalues.
+  const beam::BeamModel m = test::sandia_shell_model(60);
+  modal::ModalSettings a;
+  a.modes = 6;
+  a.tolerance = 1e-13;
+  modal::ModalSettings b = a;
+  b.shift = -3.0;  // rad/s; with Coriolis this takes the unsymmetric UMFPACK path
+  modal::SparseModalSolver s1(m), s2(m);
+  const double omega = core::rpm_to_rad_s(50.6);
+  const auto ra = s1.solve(omega, a);
+  const auto rb = s2.solve(omega, b);
+  for (std::size_t i = 0; i < ra.modes.size(); ++i) {
+    EXPECT_LT(std::abs(ra.modes[i].lambda - rb.modes[i].lambda),
+              1e-9 * std::abs(ra.modes[i].lambda));
+  }
+}
+
+TEST(Campbell, ResultsDoNotDependOnTheThreadCount) {
+  const beam::BeamModel m = test::sandia_shell_model(80);
+  modal::CampbellSettings cs;
+  cs.rpm_min = 0;
+  cs.rpm_max = 60;
+  cs.rpm_step = 5;
+  cs.modal.modes = 6;
+  cs.threads = 1;
+  const auto one = modal::campbell_sweep(m, cs);
+  cs.threads = 2;
+  const auto two = modal::campbell_sweep(m, cs);
+  for (std::size_t j = 0; j < one.tracked.size(); ++j) {
+    for (std::size_t k = 0; k < one.rpm.size(); ++k) {
+      // each speed is solved identically whatever thread takes it: bitwise equal
+      EXPECT_EQ(one.tracked[j].omega[k], two.tracked[j].omega[k]);
+      EXPECT_EQ(one.tracked[j].label[k], two.tracked[j].label[k]);
+    }
+  }
+}
