@@ -22,9 +22,14 @@ include(VawtOptions)
 include(VawtDependencies)
 
 add_subdirectory(src)
+add_subdirectory(tools)
+add_subdirectory(scripts/calibration)
 
 if(VAWT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
 
+if(VAWT_BUILD_BENCHMARKS)
+  add_subdirectory(scripts/benchmarks)
+endif()

@@ -1,0 +1,1 @@
+vawt_module(app SOURCES modal_study.cpp DEPS vawt::io)

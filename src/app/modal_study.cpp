@@ -1,0 +1,310 @@
+#include "app/modal_study.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <fstream>
+#include <ostream>
+
+#include "core/frames.hpp"
+#include "core/units.hpp"
+#include "modal/eigen_solver.hpp"
+
+namespace vawt::app {
+
+using clock_type = std::chrono::steady_clock;
+
+namespace {
+double seconds_since(clock_type::time_point t0) {
+  return std::chrono::duration<double>(clock_type::now() - t0).count();
+}
+}  // namespace
+
+ModalStudy run_modal_study(const io::Case& c) {
+  ModalStudy s;
+  auto t0 = clock_type::now();
+  s.model = beam::build_beam_model(c.path, c.sections, c.beam);
+  s.seconds_model = seconds_since(t0);
+
+  t0 = clock_type::now();
+  s.campbell = modal::campbell_sweep(s.model, c.modal.campbell);
+  s.seconds_sweep = seconds_since(t0);
+
+  t0 = clock_type::now();
+  const double omega = core::rpm_to_rad_s(c.rotor_speed_rpm);
+  if (c.modal.campbell.dense) {
+    s.operating = modal::solve_dense(s.model, omega, c.modal.campbell.modal);
+  } else {
+    modal::SparseModalSolver solver(s.model);
+    s.operating = solver.solve(omega, c.modal.campbell.modal);
+  }
+  s.seconds_operating = seconds_since(t0);
+  std::vector<double> f;
+  for (const auto& m : s.operating.modes) {
+    s.operating_labels.push_back(modal::label_mode(s.model, m.shape));
+    f.push_back(m.omega / core::two_pi);
+  }
+  s.resonance = modal::resonance_table(f, c.rotor_speed_rpm / 60.0, c.blades, c.modal.harmonics,
+                                       c.modal.resonance_margin_percent);
+  return s;
+}
+
+std::vector<double> signed_component(const Eigen::VectorXcd& shape, int component) {
+  const Eigen::Index nodes = shape.size() / 6;
+  std::complex<double> ref = 0.0;
+  for (Eigen::Index i = 0; i < nodes; ++i) {
+    if (std::abs(shape(6 * i + component)) > std::abs(ref)) ref = shape(6 * i + component);
+  }
+  const std::complex<double> rot = std::abs(ref) > 0.0 ? std::conj(ref) / std::abs(ref) : 1.0;
+  std::vector<double> out(static_cast<std::size_t>(nodes));
+  for (Eigen::Index i = 0; i < nodes; ++i) {
+    out[static_cast<std::size_t>(i)] = (shape(6 * i + component) * rot).real();
+  }
+  return out;
+}
+
+namespace {
+
+void write_campbell_csv(const ModalStudy& s, const std::string& path) {
+  io::CsvWriter csv(
+      path, {"rpm", "mode", "label", "freq_hz", "freq_rad_s", "damping_ratio", "confidence"});
+  for (std::size_t k = 0; k < s.campbell.rpm.size(); ++k) {
+    for (std::size_t j = 0; j < s.campbell.tracked.size(); ++j) {
+      const auto& t = s.campbell.tracked[j];
+      csv.row(s.campbell.rpm[k], j + 1, t.label[k], t.omega[k] / core::two_pi, t.omega[k],
+              t.damping[k], t.confidence[k]);
+    }
+  }
+  csv.close();
+}
+
+void write_modes_csv(const ModalStudy& s, const std::string& path) {
+  io::CsvWriter csv(path,
+                    {"mode", "label", "s_m", "s_over_length", "u_mag_m", "u_phase_deg", "v_mag_m",
+                     "v_phase_deg", "w_mag_m", "w_phase_deg", "alpha_mag_rad", "alpha_phase_deg"});
+  const int n = s.model.elements();
+  for (std::size_t m = 0; m < s.operating.modes.size(); ++m) {
+    const Eigen::VectorXcd& x = s.operating.modes[m].shape;
+    for (int i = 0; i <= n; ++i) {
+      auto mag = [&](int c) { return std::abs(x(6 * i + c)); };
+      auto ph = [&](int c) { return core::rad_to_deg(std::arg(x(6 * i + c))); };
+      csv.row(m + 1, s.operating_labels[m].text(), s.model.s_node[static_cast<std::size_t>(i)],
+              s.model.s_node[static_cast<std::size_t>(i)] / s.model.length(), mag(beam::kU),
+              ph(beam::kU), mag(beam::kV), ph(beam::kV), mag(beam::kW), ph(beam::kW),
+              mag(beam::kAlpha), ph(beam::kAlpha));
+    }
+  }
+  csv.close();
+}
+
+void write_resonance_csv(const ModalStudy& s, const std::string& path) {
+  io::CsvWriter csv(path, {"mode", "label", "freq_hz", "nearest_harmonic_n", "harmonic_freq_hz",
+                           "margin_percent", "nearest_blade_passing_n", "blade_passing_freq_hz",
+                           "blade_passing_margin_percent", "flagged"});
+  const double rotor_hz = core::rad_s_to_rpm(s.operating.rotor_speed) / 60.0;
+  for (std::size_t i = 0; i < s.resonance.size(); ++i) {
+    const auto& r = s.resonance[i];
+    csv.row(r.mode, s.operating_labels[i].text(), r.freq_hz, r.nearest_n, r.nearest_n * rotor_hz,
+            r.margin_percent, r.nearest_bp_n, r.nearest_bp_n * rotor_hz, r.bp_margin_percent,
+            r.flagged ? 1 : 0);
+  }
+  csv.close();
+}
+
+/// Legacy VTK polydata: the blade at azimuth 0 in the inertial frame, one vector field per mode
+/// (real part of the translation, inertial frame).
+void write_modes_vtk(const ModalStudy& s, const std::string& path) {
+  std::ofstream os(path);
+  const int n = s.model.elements();
+  os << "# vtk DataFile Version 3.0\nvawt mode shapes at the operating speed\nASCII\n"
+     << "DATASET POLYDATA\nPOINTS " << n + 1 << " double\n";
+  const Eigen::Matrix3d R_in_rot = core::R_in_rot(0.0);
+  for (int i = 0; i <= n; ++i) {
+    const auto& p = s.model.node_point[static_cast<std::size_t>(i)];
+    const Eigen::Vector3d x = R_in_rot * Eigen::Vector3d(p.r, 0.0, p.z);
+    os << x(0) << ' ' << x(1) << ' ' << x(2) << '\n';
+  }
+  os << "LINES 1 " << n + 2 << '\n' << n + 1;
+  for (int i = 0; i <= n; ++i)
+    os << ' ' << i;
+  os << "\nPOINT_DATA " << n + 1 << '\n';
+  for (std::size_t m = 0; m < s.operating.modes.size(); ++m) {
+    os << "VECTORS mode_" << m + 1 << " double\n";
+    const Eigen::VectorXcd& x = s.operating.modes[m].shape;
+    for (int i = 0; i <= n; ++i) {
+      const auto& p = s.model.node_point[static_cast<std::size_t>(i)];
+      const Eigen::Vector3d d_sec(x(6 * i + beam::kU).real(), x(6 * i + beam::kV).real(),
+                                  x(6 * i + beam::kW).real());
+      const Eigen::Vector3d d = R_in_rot * core::R_rot_sec(p.phi) * d_sec;
+      os << d(0) << ' ' << d(1) << ' ' << d(2) << '\n';
+    }
+  }
+}
+
+void plot_campbell(const io::Case& c, const ModalStudy& s, const std::string& script,
+                   const std::string& png) {
+  std::ofstream gp(script);
+  gp << "# Campbell diagram of " << c.name << " (gnuplot " << script << ")\n"
+     << "set terminal pngcairo size 1000,700 font ',11'\nset output '" << png << "'\n"
+     << "set title 'Campbell diagram: " << c.name << "'\n"
+     << "set xlabel 'rotor speed [rpm]'\nset ylabel 'natural frequency [Hz]'\nset grid\n"
+     << "set key outside right\n";
+  double fmax = 0.0;
+  for (const auto& t : s.campbell.tracked) {
+    for (double w : t.omega)
+      fmax = std::max(fmax, w / core::two_pi);
+  }
+  double rmin = std::min(s.campbell.rpm.front(), c.rotor_speed_rpm);
+  double rmax = std::max(s.campbell.rpm.back(), c.rotor_speed_rpm);
+  if (rmax - rmin < 1.0) {  // a single speed: give the axis some width
+    rmin = std::max(0.0, rmin - 1.0);
+    rmax += 1.0;
+  }
+  gp << "set xrange [" << rmin << ":" << rmax << "]\nset yrange [0:" << 1.05 * fmax << "]\n";
+  gp << "set arrow from " << c.rotor_speed_rpm << ",0 to " << c.rotor_speed_rpm << ","
+     << 1.05 * fmax << " nohead dt 2 lw 2 lc rgb 'black'\n";
+  gp << "set label 'operating " << c.rotor_speed_rpm << " rpm' at " << c.rotor_speed_rpm << ","
+     << 1.0 * fmax << " offset 0.5,0\n";
+  gp << "plot ";
+  for (int n = 1; n <= c.modal.harmonics; ++n) {
+    gp << n << "*x/60 w l dt 3 lc rgb 'gray40' " << (n == 1 ? "title '1P..." : "notitle")
+       << (n == 1 ? std::to_string(c.modal.harmonics) + "P'" : "") << ", ";
+  }
+  for (std::size_t j = 0; j < s.campbell.tracked.size(); ++j) {
+    gp << "'-' w lp pt 7 ps 0.4 lw 2 title 'mode " << j + 1 << " ("
+       << s.campbell.tracked[j].label.front() << ")'"
+       << (j + 1 < s.campbell.tracked.size() ? ", " : "\n");
+  }
+  for (const auto& t : s.campbell.tracked) {
+    for (std::size_t k = 0; k < s.campbell.rpm.size(); ++k) {
+      gp << s.campbell.rpm[k] << ' ' << t.omega[k] / core::two_pi << '\n';
+    }
+    gp << "e\n";
+  }
+}
+
+void plot_modes(const io::Case& c, const ModalStudy& s, const std::string& script,
+                const std::string& png) {
+  std::ofstream gp(script);
+  const std::size_t shown = std::min<std::size_t>(2, s.operating.modes.size());
+  gp << "# First mode shapes of " << c.name << " at " << c.rotor_speed_rpm << " rpm\n"
+     << "set terminal pngcairo size 1100,800 font ',10'\nset output '" << png << "'\n"
+     << "set multiplot layout 2,2 title 'Mode shapes at " << c.rotor_speed_rpm << " rpm: " << c.name
+     << " (normalized to the largest translation)'\nset grid\n"
+     << "set xlabel 's / l (from the top hub)'\n";
+  const int comps[4] = {beam::kU, beam::kV, beam::kW, beam::kAlpha};
+  const char* names[4] = {"plunge u [-]", "chordwise v [-]", "spanwise w [-]", "pitch alpha [rad]"};
+  const double Om = s.operating.rotor_speed;
+  for (int k = 0; k < 4; ++k) {
+    gp << "set ylabel '" << names[k] << "'\nplot ";
+    for (std::size_t m = 0; m < shown; ++m) {
+      gp << "'-' w l lw 2 title 'mode " << m + 1 << ": w/W = " << s.operating.modes[m].omega / Om
+         << "'" << (m + 1 < shown ? ", " : "\n");
+    }
+    for (std::size_t m = 0; m < shown; ++m) {
+      const std::vector<double> y = signed_component(s.operating.modes[m].shape, comps[k]);
+      for (std::size_t i = 0; i < y.size(); ++i) {
+        gp << s.model.s_node[i] / s.model.length() << ' ' << y[i] << '\n';
+      }
+      gp << "e\n";
+    }
+  }
+  gp << "unset multiplot\n";
+}
+
+}  // namespace
+
+void write_modal_study(const io::Case& c, const ModalStudy& s, io::Staging& out, bool plot,
+                       std::ostream& log) {
+  write_campbell_csv(s, out.file("campbell.csv"));
+  write_modes_csv(s, out.file("modes.csv"));
+  write_resonance_csv(s, out.file("resonance.csv"));
+  write_modes_vtk(s, out.file("modes.vtk"));
+
+  const double Om = s.operating.rotor_speed;
+  nlohmann::json modes = nlohmann::json::array();
+  double min_margin = 1e300;
+  nlohmann::json flagged = nlohmann::json::array();
+  for (std::size_t i = 0; i < s.operating.modes.size(); ++i) {
+    const auto& m = s.operating.modes[i];
+    const auto& l = s.operating_labels[i];
+    const auto& r = s.resonance[i];
+    min_margin = std::min({min_margin, r.margin_percent, r.bp_margin_percent});
+    if (r.flagged) flagged.push_back(i + 1);
+    modes.push_back({{"mode", i + 1},
+                     {"label", l.text()},
+                     {"freq_hz", m.omega / core::two_pi},
+                     {"freq_rad_s", m.omega},
+                     {"freq_over_rotor_speed", m.omega / Om},
+                     {"damping_ratio", m.damping_ratio},
+                     {"energy_share_u_v_w_alpha", {l.share[0], l.share[1], l.share[2], l.share[3]}},
+                     {"nearest_harmonic_n", r.nearest_n},
+                     {"margin_percent", r.margin_percent}});
+  }
+  double min_conf = 1.0;
+  for (const auto& t : s.campbell.tracked) {
+    for (double cf : t.confidence)
+      min_conf = std::min(min_conf, cf);
+  }
+  const auto& cs = c.modal.campbell;
+  nlohmann::json j = {
+      {"case", c.name},
+      {"config", c.config_path},
+      {"rotor_speed_rpm", c.rotor_speed_rpm},
+      {"blades", c.blades},
+      {"geometry",
+       {{"description", c.path->describe()},
+        {"blade_length_m", c.path->length()},
+        {"height_m", c.path->height()},
+        {"equator_radius_m", c.path->max_radius()},
+        {"swept_area_m2", c.path->swept_area()}}},
+      {"section", c.section_info},
+      {"structure",
+       {{"mesh_elements", s.model.elements()},
+        {"blade_mass_kg", s.model.blade_mass},
+        {"tension",
+         s.model.tension_used == beam::TensionModel::kClosedForm ? "closed_form" : "static"},
+        {"equator_tension_n", s.model.tau0_node1(s.model.elements() / 2) * Om * Om},
+        {"mass_offset", c.beam.mass_offset},
+        {"inertia44", c.beam.thesis_inertia44 ? "thesis" : "default"}}},
+      {"settings",
+       {{"coriolis", cs.modal.coriolis},
+        {"stiffening", cs.modal.terms.stiffening},
+        {"softening", cs.modal.terms.softening},
+        {"rpm_min", cs.rpm_min},
+        {"rpm_max", cs.rpm_max},
+        {"rpm_step", cs.rpm_step},
+        {"modes", cs.modal.modes},
+        {"solver", cs.dense ? "dense reference (Eigen::EigenSolver)"
+                            : "Spectra shift-invert on the sparse descriptor system "
+                              "(CHOLMOD LDL^T / UMFPACK)"},
+        {"resonance_margin_percent", c.modal.resonance_margin_percent},
+        {"harmonics", c.modal.harmonics}}},
+      {"modes", modes},
+      {"min_margin_percent", min_margin},
+      {"flagged_modes", flagged},
+      {"campbell_min_tracking_confidence", min_conf},
+      {"run_time_s",
+       {{"model", s.seconds_model},
+        {"sweep", s.seconds_sweep},
+        {"operating", s.seconds_operating}}}};
+  io::write_json(out.file("summary.json"), j);
+
+  if (plot) {
+    const std::string campbell_gp = out.file("campbell.gp");
+    out.file("campbell.png");
+    plot_campbell(c, s, campbell_gp, "campbell.png");
+    const std::string modes_gp = out.file("modes.gp");
+    out.file("modes.png");
+    plot_modes(c, s, modes_gp, "modes.png");
+    for (const std::string& gp : {campbell_gp, modes_gp}) {
+      std::string err;
+      if (!io::run_gnuplot(gp, &err)) {
+        log << "vawt-modal: warning: plotting " << gp.substr(gp.find_last_of('/') + 1)
+            << " failed (is gnuplot installed?): " << err << '\n';
+      }
+    }
+  }
+}
+
+}  // namespace vawt::app

@@ -1,0 +1,46 @@
+#pragma once
+/// \file
+/// The modal study behind `vawt-modal`: build the blade model of a case, sweep the rotor speed for
+/// the Campbell diagram, solve the operating speed for mode shapes, check resonance margins, and
+/// write campbell.csv, modes.csv, resonance.csv, summary.json (+ PNG plots and a VTK file).
+///
+/// Usage:
+///   vawt::io::Case c = vawt::io::load_case("configs/sandia-17m.yaml");
+///   vawt::app::ModalStudy study = vawt::app::run_modal_study(c);
+///   vawt::io::Staging out("results");
+///   vawt::app::write_modal_study(c, study, out, true, std::cerr);
+///   out.commit();
+#include <iosfwd>
+#include <vector>
+
+#include "beam/beam_model.hpp"
+#include "io/config.hpp"
+#include "io/output.hpp"
+#include "modal/campbell.hpp"
+#include "modal/resonance.hpp"
+
+namespace vawt::app {
+
+struct ModalStudy {
+  beam::BeamModel model;
+  modal::CampbellResult campbell;
+  modal::ModalResult operating;  ///< modes at the operating rotor speed
+  std::vector<modal::ModeLabel> operating_labels;
+  std::vector<modal::ResonanceRow> resonance;  ///< at the operating speed
+  double seconds_model = 0.0;                  ///< wall time to build the model [s]
+  double seconds_sweep = 0.0;                  ///< wall time of the Campbell sweep [s]
+  double seconds_operating = 0.0;              ///< wall time of the operating-speed solve [s]
+};
+
+ModalStudy run_modal_study(const io::Case& c);
+
+/// Writes every output into `out` (staged). `plot` adds PNGs via gnuplot (a missing gnuplot is
+/// reported on `log`, not fatal).
+void write_modal_study(const io::Case& c, const ModalStudy& s, io::Staging& out, bool plot,
+                       std::ostream& log);
+
+/// Signed real curve of one component of a complex shape: rotated by the phase of its largest
+/// entry, so a standing (real) mode plots as it is.
+std::vector<double> signed_component(const Eigen::VectorXcd& shape, int component);
+
+}  // namespace vawt::app

@@ -1,0 +1,1 @@
+vawt_test(io unit SOURCES unit_config.cpp DEPS vawt::io)

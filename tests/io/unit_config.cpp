@@ -1,0 +1,157 @@
+// Config reading: every shipped config loads; each kind of bad input is an InputError naming the
+// key, the bad value and what was expected.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "core/error.hpp"
+#include "io/config.hpp"
+#include "test_util.hpp"
+
+using namespace vawt;
+
+namespace {
+
+const char* kGood = R"(
+name: t
+rotor: {blades: 2, rotor_speed_rpm: 50}
+geometry: {type: sandia, equator_radius_m: 8.365, arc_radius_m: 5.64, straight_length_m: 6.21}
+section:
+  type: direct
+  chord_m: 0.5
+  EA_n: 3.0e8
+  EI_flatwise_nm2: 2.0e5
+  EI_edgewise_nm2: 8.0e5
+  GJ_nm2: 1.5e5
+  GA_n: 5.0e7
+  mass_per_length_kg_m: 12.0
+  radius_of_gyration_m: 0.12
+  lambda: 0.97
+structure: {mesh_elements: 40}
+modal: {rpm_min: 0, rpm_max: 60, rpm_step: 5, modes: 4}
+)";
+
+/// Replaces the first occurrence of `from` in the good config.
+std::string edit(const std::string& from, const std::string& to) {
+  std::string s = kGood;
+  const auto pos = s.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  s.replace(pos, from.size(), to);
+  return s;
+}
+
+/// Loads and expects an InputError whose message contains every fragment.
+void expect_error(const std::string& yaml, const std::vector<std::string>& fragments) {
+  try {
+    io::load_case_from_string(yaml, "case.yaml");
+    ADD_FAILURE() << "accepted:\n" << yaml;
+  } catch (const core::InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << "one line: " << msg;
+    for (const auto& f : fragments)
+      EXPECT_NE(msg.find(f), std::string::npos) << msg << " | " << f;
+  }
+}
+
+}  // namespace
+
+TEST(Config, GoodConfigLoads) {
+  const io::Case c = io::load_case_from_string(kGood, "case.yaml");
+  EXPECT_EQ(c.blades, 2);
+  EXPECT_EQ(c.beam.elements, 40);
+  EXPECT_NEAR(c.path->length(), 24.469, 5e-4);
+  EXPECT_EQ(c.modal.campbell.modal.modes, 4);
+  EXPECT_DOUBLE_EQ(c.sections.at(0.5).EI_edge, 8.0e5);
+}
+
+TEST(Config, EveryShippedConfigLoads) {
+  int n = 0;
+  for (const auto& f : std::filesystem::directory_iterator(test::source_path("configs"))) {
+    if (f.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(io::load_case(f.path().string())) << f.path();
+    ++n;
+  }
+  EXPECT_GE(n, 4);
+}
+
+TEST(Config, MissingKey) {
+  expect_error(edit("  EA_n: 3.0e8\n", ""), {"case.yaml", "section.EA_n", "missing"});
+  expect_error(edit("rotor: {blades: 2, rotor_speed_rpm: 50}", "rotor: {blades: 2}"),
+               {"rotor.rotor_speed_rpm", "missing"});
+}
+
+TEST(Config, UnknownKey) {
+  expect_error(edit("arc_radius_m: 5.64", "arc_radus_m: 5.64"),
+               {"geometry.arc_radus_m", "unknown key", "arc_radius_m"});
+  expect_error(edit("structure: {mesh_elements: 40}", "structure: {mesh_elements: 40, foo: 1}"),
+               {"structure.foo", "unknown key"});
+  expect_error(std::string(kGood) + "extra_section: {a: 1}\n", {"extra_section", "unknown key"});
+}
+
+TEST(Config, NegativeStiffness) {
+  expect_error(edit("EI_flatwise_nm2: 2.0e5", "EI_flatwise_nm2: -2.0e5"),
+               {"section.EI_flatwise_nm2", "-200000", "positive"});
+}
+
+TEST(Config, InvertedRpmRange) {
+  expect_error(edit("rpm_min: 0, rpm_max: 60", "rpm_min: 70, rpm_max: 60"),
+               {"modal.rpm_max", "60", "inverted"});
+  expect_error(edit("rpm_step: 5", "rpm_step: 0"), {"modal.rpm_step", "positive"});
+}
+
+TEST(Config, TooFewElements) {
+  expect_error(edit("mesh_elements: 40", "mesh_elements: 1"),
+               {"structure.mesh_elements", "'1'", "at least 2"});
+}
+
+TEST(Config, NonMonotonicBladePath) {
+  const std::string pts =
+      "geometry:\n  type: points\n  points_m: [[0, 0], [3, 2], [4, 5], [3, 4], [0, 8]]\n";
+  std::string s = kGood;
+  const auto a = s.find("geometry:");
+  const auto b = s.find('\n', a);
+  s.replace(a, b - a + 1, pts);
+  expect_error(s, {"case.yaml", "geometry.points[3].z", "monotonic"});
+}
+
+TEST(Config, BadValuesNameKeyValueAndExpectation) {
+  expect_error(edit("blades: 2", "blades: two"), {"rotor.blades", "two"});
+  expect_error(edit("type: sandia", "type: helix"), {"geometry.type", "helix", "troposkien"});
+  expect_error(edit("lambda: 0.97", "lambda: 1.5"), {"section.lambda", "1.5"});
+  expect_error(edit("arc_radius_m: 5.64", "arc_radius_m: 9.0"), {"geometry.arc_radius_m", "9"});
+}
+
+TEST(Config, NacaShellAndMaterialErrors) {
+  const std::string shell = R"(
+rotor: {blades: 2, rotor_speed_rpm: 50}
+geometry: {type: troposkien, equator_radius_m: 5, half_height_m: 5}
+section: {type: naca_shell, chord_m: 0.4, thickness_ratio: 0.15, wall_thickness_m: 0.004,
+          material: aluminium-6063-t6}
+)";
+  EXPECT_NO_THROW(io::load_case_from_string(shell, "s.yaml"));
+  std::string bad = shell;
+  bad.replace(bad.find("aluminium-6063-t6"), 17, "wood");
+  expect_error(bad, {"section.material", "wood", "aluminium-6063-t6"});
+  bad = shell;
+  bad.replace(bad.find("0.004"), 5, "0.05");
+  expect_error(bad, {"section.wall_thickness_m", "thin wall"});
+}
+
+TEST(Config, StationsVaryAlongTheSpan) {
+  const std::string yaml = R"(
+rotor: {blades: 2, rotor_speed_rpm: 50}
+geometry: {type: straight, radius_m: 3, height_m: 10}
+section:
+  stations:
+    - {s_over_length: 0.0, type: direct, chord_m: 0.5, EA_n: 3e8, EI_flatwise_nm2: 2e5,
+       EI_edgewise_nm2: 8e5, GJ_nm2: 1e5, GA_n: 5e7, mass_per_length_kg_m: 10,
+       radius_of_gyration_m: 0.1, lambda: 0.97}
+    - {s_over_length: 1.0, type: direct, chord_m: 0.5, EA_n: 3e8, EI_flatwise_nm2: 4e5,
+       EI_edgewise_nm2: 8e5, GJ_nm2: 1e5, GA_n: 5e7, mass_per_length_kg_m: 20,
+       radius_of_gyration_m: 0.1, lambda: 0.97}
+)";
+  const io::Case c = io::load_case_from_string(yaml, "st.yaml");
+  EXPECT_DOUBLE_EQ(c.sections.at(0.5).mass, 15.0);
+  EXPECT_DOUBLE_EQ(c.sections.at(0.25).EI_flat, 2.5e5);
+}

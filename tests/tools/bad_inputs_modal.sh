@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# Bad configs and flags: exit status 2, a one-line error naming the key or flag, no output files.
+set -uo pipefail
+tool=$1 good=$2 work=$3
+rm -rf "$work"
+mkdir -p "$work"
+fail=0
+
+check() {  # check NAME EXPECTED_FRAGMENT -- ARGS...
+  local name=$1 frag=$2
+  shift 3
+  local out="$work/out-$name"
+  "$tool" "$@" --out "$out" >"$work/$name.stdout" 2>"$work/$name.stderr"
+  local rc=$?
+  local lines
+  lines=$(wc -l <"$work/$name.stderr")
+  if [ $rc -ne 2 ]; then
+    echo "FAIL $name: exit status $rc, expected 2"; fail=1
+  elif [ "$lines" -ne 1 ]; then
+    echo "FAIL $name: $lines lines of error output, expected 1:"; cat "$work/$name.stderr"; fail=1
+  elif ! grep -qF -- "$frag" "$work/$name.stderr"; then
+    echo "FAIL $name: error does not name '$frag':"; cat "$work/$name.stderr"; fail=1
+  elif [ -e "$out" ]; then
+    echo "FAIL $name: output directory was created"; fail=1
+  else
+    echo "ok   $name: $(cat "$work/$name.stderr")"
+  fi
+}
+
+mk() {  # mk NAME SED_EXPRESSION : a broken copy of the good config
+  sed -e "$2" "$good" >"$work/$1.yaml"
+}
+
+mk missing_key '/straight_length_m/d'
+check missing_key geometry.straight_length_m -- "$work/missing_key.yaml"
+mk unknown_key 's/arc_radius_m:/arc_radus_m:/'
+check unknown_key geometry.arc_radus_m -- "$work/unknown_key.yaml"
+mk negative_stiffness 's/edgewise_stiffness_factor: .*/edgewise_stiffness_factor: -1.0/'
+check negative_stiffness section.edgewise_stiffness_factor -- "$work/negative_stiffness.yaml"
+mk inverted_rpm 's/rpm_max: 120/rpm_max: -5/'
+check inverted_rpm modal.rpm_max -- "$work/inverted_rpm.yaml"
+mk few_elements 's/mesh_elements: 368/mesh_elements: 1/'
+check few_elements structure.mesh_elements -- "$work/few_elements.yaml"
+cat >"$work/non_monotonic.yaml" <<'YAML'
+rotor: {blades: 2, rotor_speed_rpm: 50}
+geometry:
+  type: points
+  points_m: [[0, 0], [3, 2], [4, 5], [3.5, 4.5], [0, 9]]
+section: {type: naca_shell, chord_m: 0.4, thickness_ratio: 0.15, wall_thickness_m: 0.004, material: steel}
+YAML
+check non_monotonic 'geometry.points[3].z' -- "$work/non_monotonic.yaml"
+check inverted_rpm_flags --rpm-max -- "$good" --rpm-min 80 --rpm-max 40
+check few_elements_flag --mesh-elements -- "$good" --mesh-elements 1
+check missing_file nonexistent.yaml -- "$work/nonexistent.yaml"
+check bad_flag --no-such-flag -- "$good" --no-such-flag
+exit $fail

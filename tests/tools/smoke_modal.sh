@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Smoke test: vawt-modal runs a shipped config (coarse sweep to keep it quick), writes every output
+# with the documented columns, and the numbers are finite.
+set -euo pipefail
+tool=$1 cfg=$2 out=$3
+rm -rf "$out"
+"$tool" "$cfg" --out "$out" --rpm-step 10 --plot --quiet
+for f in campbell.csv modes.csv resonance.csv summary.json modes.vtk; do
+  [ -s "$out/$f" ] || { echo "missing $f"; exit 1; }
+done
+head -1 "$out/campbell.csv" | grep -qx 'rpm,mode,label,freq_hz,freq_rad_s,damping_ratio,confidence' ||
+  { echo "campbell.csv header: $(head -1 "$out/campbell.csv")"; exit 1; }
+if grep -qiE 'nan|inf' "$out/campbell.csv" "$out/modes.csv"; then echo "non-finite output"; exit 1; fi
+python3 - "$out/summary.json" <<'PY'
+import json, sys, math
+s = json.load(open(sys.argv[1]))
+assert s["modes"], "no modes"
+for m in s["modes"]:
+    assert m["freq_hz"] > 0 and math.isfinite(m["freq_hz"]), m
+print("ok:", s["case"], [round(m["freq_over_rotor_speed"], 3) for m in s["modes"][:3]])
+PY
+if command -v gnuplot >/dev/null; then
+  [ -s "$out/campbell.png" ] && [ -s "$out/modes.png" ] || { echo "plots missing"; exit 1; }
+fi

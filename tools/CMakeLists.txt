@@ -1,0 +1,6 @@
+add_library(vawt_cli INTERFACE)
+target_include_directories(vawt_cli INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(vawt_cli INTERFACE CLI11::CLI11)
+
+add_executable(vawt-modal vawt-modal/main.cpp)
+target_link_libraries(vawt-modal PRIVATE vawt::app vawt_cli vawt::warnings)
