@@ -335,19 +335,19 @@ SparseMatrix rotating_stiffness(const BeamModel& model, double omega, const Stif
   return K;
 }
 
-SparseMatrix saddle_point(const BeamModel& model, const SparseMatrix& Kd) {
-  const Eigen::Index nF = model.nF();
-  const Eigen::Index nD = model.nD();
+SparseMatrix saddle_point(const SparseMatrix& K_FF, const SparseMatrix& K_FD,
+                          const SparseMatrix& Kd) {
+  const Eigen::Index nF = K_FF.rows();
+  const Eigen::Index nD = Kd.rows();
   std::vector<Eigen::Triplet<double>> t;
-  t.reserve(
-      static_cast<std::size_t>(model.K_FF.nonZeros() + 2 * model.K_FD.nonZeros() + Kd.nonZeros()));
-  for (int k = 0; k < model.K_FF.outerSize(); ++k) {
-    for (SparseMatrix::InnerIterator it(model.K_FF, k); it; ++it) {
+  t.reserve(static_cast<std::size_t>(K_FF.nonZeros() + 2 * K_FD.nonZeros() + Kd.nonZeros()));
+  for (int k = 0; k < K_FF.outerSize(); ++k) {
+    for (SparseMatrix::InnerIterator it(K_FF, k); it; ++it) {
       t.emplace_back(it.row(), it.col(), it.value());
     }
   }
-  for (int k = 0; k < model.K_FD.outerSize(); ++k) {
-    for (SparseMatrix::InnerIterator it(model.K_FD, k); it; ++it) {
+  for (int k = 0; k < K_FD.outerSize(); ++k) {
+    for (SparseMatrix::InnerIterator it(K_FD, k); it; ++it) {
       t.emplace_back(it.row(), nF + it.col(), it.value());
       t.emplace_back(nF + it.col(), it.row(), it.value());
     }

@@ -101,7 +101,11 @@ struct StiffnessTerms {
 SparseMatrix rotating_stiffness(const BeamModel& model, double omega, const StiffnessTerms& terms);
 
 /// The sparse saddle-point matrix [K_FF K_FD; K_DF Kd] with Kd given (nD x nD), order (yF, yD).
-SparseMatrix saddle_point(const BeamModel& model, const SparseMatrix& Kd);
+SparseMatrix saddle_point(const SparseMatrix& K_FF, const SparseMatrix& K_FD,
+                          const SparseMatrix& Kd);
+inline SparseMatrix saddle_point(const BeamModel& model, const SparseMatrix& Kd) {
+  return saddle_point(model.K_FF, model.K_FD, Kd);
+}
 
 struct StaticSolution {
   Eigen::VectorXd yD;  ///< displacements at all N+1 nodes, 6(N+1) (zero at the hubs)

@@ -1,5 +1,6 @@
 #include "beam/saddle_solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -20,26 +21,24 @@ Eigen::VectorXd values_on_pattern(const SparseMatrix& pattern, const SparseMatri
 
 }  // namespace
 
-SaddlePointSolver::SaddlePointSolver(const BeamModel& model, const SparseMatrix& extra) {
-  const int n = model.elements();
+SaddlePointSolver::SaddlePointSolver(const BeamModel& model, const SparseMatrix& extra)
+    : SaddlePointSolver(full_system(model), extra) {}
+
+SaddlePointSolver::SaddlePointSolver(const MixedSystem& model, const SparseMatrix& extra) {
   const Eigen::Index nF = model.nF();
   const Eigen::Index nD = model.nD();
+  // Banded order: node by node, a node's D unknowns before its F unknowns.
+  std::vector<std::pair<long, Eigen::Index>> key;  // (2 node + kind, original index)
+  for (Eigen::Index k = 0; k < nF; ++k)
+    key.emplace_back(2L * model.f_node[static_cast<std::size_t>(k)] + 1, k);
+  for (Eigen::Index k = 0; k < nD; ++k)
+    key.emplace_back(2L * model.d_node[static_cast<std::size_t>(k)], nF + k);
+  std::stable_sort(key.begin(), key.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
   Eigen::VectorXi p(nF + nD);
-  int pos = 0;
-  auto place_f = [&](int node) {
-    for (int c = 0; c < 6; ++c)
-      p(6 * node + c) = pos++;
-  };
-  auto place_d = [&](int node) {
-    for (int c = 0; c < 6; ++c)
-      p(static_cast<Eigen::Index>(nF + 6 * (node - 1) + c)) = pos++;
-  };
-  place_f(0);
-  for (int i = 1; i < n; ++i) {
-    place_d(i);
-    place_f(i);
+  for (std::size_t pos = 0; pos < key.size(); ++pos) {
+    p(key[pos].second) = static_cast<int>(pos);
   }
-  place_f(n);
   perm_ = Eigen::PermutationMatrix<Eigen::Dynamic>(p);
 
   const SparseMatrix zero_d(nD, nD);
@@ -59,8 +58,8 @@ SaddlePointSolver::SaddlePointSolver(const BeamModel& model, const SparseMatrix&
   };
   const SparseMatrix d_pattern =
       ones(model.KD1) + ones(model.KDD1) + ones(model.M) + ones(model.C1) + ones(extra_d);
-  Sp_ = permuted(saddle_point(model, d_pattern));
-  base_ = values_on_pattern(Sp_, permuted(saddle_point(model, zero_d)));
+  Sp_ = permuted(saddle_point(model.K_FF, model.K_FD, d_pattern));
+  base_ = values_on_pattern(Sp_, permuted(saddle_point(model.K_FF, model.K_FD, zero_d)));
   auto d_only = [&](const SparseMatrix& D) {
     SparseMatrix S(nF + nD, nF + nD);
     std::vector<Eigen::Triplet<double>> t;

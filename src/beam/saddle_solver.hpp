@@ -19,7 +19,7 @@
 /// and refactorizes numerically (the symbolic analysis is done once).
 ///
 /// Usage:
-///   vawt::beam::SaddlePointSolver solver(model);
+///   vawt::beam::SaddlePointSolver solver(vawt::beam::full_system(model));
 ///   solver.factorize({omega * omega, omega * omega}, "static solution");
 ///   Eigen::VectorXd x = solver.solve(rhs);
 #include <Eigen/CholmodSupport>
@@ -27,6 +27,7 @@
 #include <string>
 
 #include "beam/beam_model.hpp"
+#include "beam/mixed_system.hpp"
 
 namespace vawt::beam {
 
@@ -41,12 +42,14 @@ class SaddlePointSolver {
   };
 
   /// `extra` (nD x nD, optional, symmetric) joins the D block's pattern, e.g. a damping matrix.
+  explicit SaddlePointSolver(const MixedSystem& system, const SparseMatrix& extra = SparseMatrix());
+  /// The whole blade of a model.
   explicit SaddlePointSolver(const BeamModel& model, const SparseMatrix& extra = SparseMatrix());
 
   /// Factorizes S for the given coefficients. `what` names the system in error messages. Throws
   /// core::NumericalError if S is singular to working precision.
   void factorize(const Coefficients& coeffs, const std::string& what);
-  /// Solves S x = b (original yF, yD order), reusing x's storage.
+  /// Solves S x = b (order: the system's yF, then its yD), reusing x's storage.
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
   /// True if the last factorization used CHOLMOD LDL^T, false if UMFPACK.

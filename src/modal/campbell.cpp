@@ -123,7 +123,7 @@ CampbellResult campbell_sweep(const beam::BeamModel& model, const CampbellSettin
     std::unique_ptr<SparseModalSolver> solver;
     if (!settings.dense) solver = std::make_unique<SparseModalSolver>(model);
 #ifdef VAWT_HAVE_OPENMP
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 1)
 #endif
     for (long k = 0; k < ns; ++k) {
       try {

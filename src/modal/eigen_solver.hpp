@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "beam/beam_model.hpp"
+#include "beam/mixed_system.hpp"
 
 namespace vawt::modal {
 
@@ -37,6 +38,9 @@ struct ModalSettings {
   double tolerance = 1e-11;    ///< Spectra's relative tolerance on the Ritz values [-]
   int max_iterations = 1000;   ///< Spectra restarts [-]
   int subspace = 0;            ///< Krylov subspace dimension ncv; 0: automatic [-]
+  bool use_symmetry = true;    ///< solve symmetric and antisymmetric modes separately when the
+                               ///< blade is mirror-symmetric about mid-span (same eigenpairs,
+                               ///< half the unknowns per solve; see beam/mixed_system.hpp)
 };
 
 struct Mode {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "beam/mixed_system.hpp"
 #include "core/units.hpp"
 #include "modal/campbell.hpp"
 #include "modal/eigen_solver.hpp"
@@ -86,5 +87,58 @@ TEST(Campbell, ResultsDoNotDependOnTheThreadCount) {
       EXPECT_EQ(one.tracked[j].omega[k], two.tracked[j].omega[k]);
       EXPECT_EQ(one.tracked[j].label[k], two.tracked[j].label[k]);
     }
+  }
+}
+
+TEST(Engine, MirrorClassesEqualTheWholeBlade) {
+  // beam/mixed_system.hpp: the symmetric and antisymmetric subspaces are invariant, so solving
+  // them separately must give the whole blade's eigenpairs. Shell section with its own offsets
+  // (every coupling present), Coriolis on.
+  const beam::BeamModel m = test::sandia_shell_model(120);
+  ASSERT_TRUE(beam::is_mirror_symmetric(m));
+  modal::ModalSettings whole;
+  whole.modes = 12;
+  whole.tolerance = 1e-13;
+  whole.use_symmetry = false;
+  modal::ModalSettings split = whole;
+  split.use_symmetry = true;
+  modal::SparseModalSolver s1(m), s2(m);
+  for (double rpm : {0.0, 50.6, 110.0}) {
+    const double omega = core::rpm_to_rad_s(rpm);
+    const auto a = s1.solve(omega, whole);
+    const auto b = s2.solve(omega, split);
+    ASSERT_EQ(a.modes.size(), b.modes.size());
+    for (std::size_t i = 0; i < a.modes.size(); ++i) {
+      EXPECT_LT(std::abs(a.modes[i].lambda - b.modes[i].lambda),
+                1e-10 * std::abs(a.modes[i].lambda))
+          << rpm << " rpm, mode " << i + 1;
+      EXPECT_GT(modal::mac(m, a.modes[i].shape, b.modes[i].shape), 1.0 - 1e-9);
+      // each split mode is exactly symmetric or antisymmetric
+      EXPECT_GT(std::abs(modal::label_mode(m, b.modes[i].shape).parity), 1.0 - 1e-9);
+    }
+  }
+}
+
+TEST(Engine, AsymmetricBladeUsesTheWholeSystem) {
+  // A blade whose section changes along the span is not mirror-symmetric: the solver must not
+  // split it, and its answer must still match the dense reference.
+  beam::BeamOptions o;
+  o.elements = 24;
+  section::SectionProperties a = test::shell_17m(), b = a;
+  b.mass *= 1.5;
+  b.EI_flat *= 0.7;
+  const beam::BeamModel m = beam::build_beam_model(geometry::make_sandia_path({8.365, 5.64, 6.21}),
+                                                   section::SectionTable({{0.0, a}, {1.0, b}}), o);
+  EXPECT_FALSE(beam::is_mirror_symmetric(m));
+  modal::ModalSettings ms;
+  ms.modes = 6;
+  ms.tolerance = 1e-13;
+  modal::SparseModalSolver solver(m);
+  const double omega = core::rpm_to_rad_s(50.6);
+  const auto sp = solver.solve(omega, ms);
+  const auto de = modal::solve_dense(m, omega, ms);
+  for (std::size_t i = 0; i < sp.modes.size(); ++i) {
+    EXPECT_LT(std::abs(sp.modes[i].lambda - de.modes[i].lambda),
+              1e-8 * std::abs(de.modes[i].lambda));
   }
 }

@@ -1,0 +1,92 @@
+// Modal-engine benchmark (issue "Foundation and the modal engine", Speed):
+//  1. the full 17-m Campbell sweep: configs/sandia-17m.yaml, 368 elements, 0-120 rpm in 1-rpm
+//     steps, 10 tracked modes, Coriolis on, with 1 and 2 threads (best of 3);
+//  2. the dense reference (condensed K, Eigen::EigenSolver on the 2n state matrix) against the
+//     sparse engine at one speed, on growing meshes until a dense solve takes about a minute.
+// Prints the figures that go into BENCHMARKS.md.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "beam/beam_model.hpp"
+#include "core/units.hpp"
+#include "io/config.hpp"
+#include "modal/campbell.hpp"
+#include "modal/eigen_solver.hpp"
+
+using clock_type = std::chrono::steady_clock;
+
+namespace {
+double seconds(clock_type::time_point t0) {
+  return std::chrono::duration<double>(clock_type::now() - t0).count();
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace vawt;
+  const double dense_budget_s = argc > 1 ? std::atof(argv[1]) : 60.0;
+  io::Case c = io::load_case(std::string(VAWT_SOURCE_DIR) + "/configs/sandia-17m.yaml");
+  const beam::BeamModel model = beam::build_beam_model(c.path, c.sections, c.beam);
+  modal::CampbellSettings cs;
+  cs.rpm_min = 0;
+  cs.rpm_max = 120;
+  cs.rpm_step = 1;
+  cs.modal.modes = 10;
+  cs.modal.coriolis = true;
+  std::printf("Campbell sweep: %d elements, %zu speeds, %d modes (+%d tracking), Coriolis on\n",
+              model.elements(), modal::sweep_speeds(0, 120, 1).size(), cs.modal.modes,
+              cs.extra_modes);
+  for (int threads : {1, 2}) {
+    cs.threads = threads;
+    std::vector<double> t;
+    for (int rep = 0; rep < 3; ++rep) {
+      const auto t0 = clock_type::now();
+      const auto res = modal::campbell_sweep(model, cs);
+      t.push_back(seconds(t0));
+      if (res.tracked.size() != 10) return 1;
+    }
+    std::sort(t.begin(), t.end());
+    std::printf("  threads %d: best %.3f s, median %.3f s (%.1f ms per speed per thread)\n",
+                threads, t[0], t[1], 1e3 * t[0] * threads / 121.0);
+  }
+
+  std::printf("\nDense reference vs sparse engine, one speed (50.6 rpm), 10 modes, Coriolis on\n");
+  std::printf("  %8s %8s %12s %12s %10s %14s\n", "elements", "states", "dense [s]", "sparse [s]",
+              "speedup", "max |dlambda|");
+  const double omega = core::rpm_to_rad_s(50.6);
+  modal::ModalSettings ms;
+  ms.modes = 10;
+  int last_elements = 0;
+  double last_speedup = 0.0;
+  for (int n : {24, 48, 96, 144, 192, 256, 320, 368}) {
+    beam::BeamOptions o = c.beam;
+    o.elements = n;
+    const beam::BeamModel m = beam::build_beam_model(c.path, c.sections, o);
+    auto t0 = clock_type::now();
+    const auto de = modal::solve_dense(m, omega, ms);
+    const double td = seconds(t0);
+    modal::SparseModalSolver solver(m);
+    double ts = 1e300;
+    modal::ModalResult sp;
+    for (int rep = 0; rep < 5; ++rep) {
+      t0 = clock_type::now();
+      sp = solver.solve(omega, ms);
+      ts = std::min(ts, seconds(t0));
+    }
+    double dl = 0.0;
+    for (std::size_t i = 0; i < sp.modes.size(); ++i) {
+      dl = std::max(dl, std::abs(sp.modes[i].lambda - de.modes[i].lambda) / std::abs(de.modes[i].lambda));
+    }
+    std::printf("  %8d %8ld %12.3f %12.4f %10.0f %14.2e\n", n, static_cast<long>(2 * m.nD()), td, ts,
+                td / ts, dl);
+    std::fflush(stdout);
+    last_elements = n;
+    last_speedup = td / ts;
+    if (td > dense_budget_s / 3.0) break;  // the next mesh (~x2.4 the states) would exceed it
+  }
+  std::printf("\nlargest dense mesh: %d elements, sparse engine %.0fx faster\n", last_elements,
+              last_speedup);
+  return 0;
+}
