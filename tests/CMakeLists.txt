@@ -3,9 +3,11 @@ include(GoogleTest)
 
 add_library(vawt_test_common INTERFACE)
 target_include_directories(vawt_test_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+# Shared reference data (../shared beside the checkout); override with -DVAWT_SHARED_DIR=...
+set(VAWT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "shared data folder")
 target_compile_definitions(vawt_test_common INTERFACE
   VAWT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  VAWT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  VAWT_SHARED_DIR="${VAWT_SHARED_DIR}")
 target_link_libraries(vawt_test_common INTERFACE GTest::gtest GTest::gtest_main)
 
 # vawt_test(<module> <kind> SOURCES ...): one executable per module and kind, its tests labelled

@@ -15,7 +15,9 @@ SparseMatrix identity(Eigen::Index n) {
   return I;
 }
 
-bool close(double a, double b, double scale) { return std::abs(a - b) <= 1e-10 * scale; }
+bool close(double a, double b, double scale) {
+  return std::abs(a - b) <= 1e-10 * scale;
+}
 
 }  // namespace
 
@@ -29,10 +31,12 @@ MixedSystem full_system(const BeamModel& model) {
   s.KDD1 = model.KDD1;
   const int n = model.elements();
   for (int i = 0; i <= n; ++i) {
-    for (int c = 0; c < 6; ++c) s.f_node.push_back(i);
+    for (int c = 0; c < 6; ++c)
+      s.f_node.push_back(i);
   }
   for (int i = 1; i < n; ++i) {
-    for (int c = 0; c < 6; ++c) s.d_node.push_back(i);
+    for (int c = 0; c < 6; ++c)
+      s.d_node.push_back(i);
   }
   s.expand_D = identity(model.nD());
   s.expand_F = identity(model.nF());
@@ -47,7 +51,10 @@ bool is_mirror_symmetric(const BeamModel& model) {
   for (int i = 0; i <= n; ++i) {
     const auto& a = model.node_point[static_cast<std::size_t>(i)];
     const auto& b = model.node_point[static_cast<std::size_t>(n - i)];
-    if (!close(model.s_node[static_cast<std::size_t>(i)] + model.s_node[static_cast<std::size_t>(n - i)], L, L)) return false;
+    if (!close(model.s_node[static_cast<std::size_t>(i)] +
+                   model.s_node[static_cast<std::size_t>(n - i)],
+               L, L))
+      return false;
     if (!close(a.r, b.r, L) || !close(a.z - z_mid, z_mid - b.z, L)) return false;
     // (kappa is not compared at nodes: on a breakpoint either side's value may be returned)
     if (!close(a.phi + b.phi, core::pi, 1.0)) return false;
@@ -56,16 +63,18 @@ bool is_mirror_symmetric(const BeamModel& model) {
   for (int e = 0; e < n; ++e) {
     for (double f : {0.21, 0.5, 0.83}) {
       const double s = model.s_node[static_cast<std::size_t>(e)] +
-                       f * (model.s_node[static_cast<std::size_t>(e + 1)] - model.s_node[static_cast<std::size_t>(e)]);
+                       f * (model.s_node[static_cast<std::size_t>(e + 1)] -
+                            model.s_node[static_cast<std::size_t>(e)]);
       const auto a = model.path->at(s);
       const auto b = model.path->at(L - s);
-      if (!close(a.r, b.r, L) || !close(a.kappa, b.kappa, 1.0 / L + std::abs(a.kappa))) return false;
+      if (!close(a.r, b.r, L) || !close(a.kappa, b.kappa, 1.0 / L + std::abs(a.kappa)))
+        return false;
       const auto pa = model.section_at(s);
       const auto pb = model.section_at(L - s);
-      const double vals_a[] = {pa.EA, pa.EI_flat, pa.EI_edge, pa.GJ, pa.GA_flat, pa.GA_edge,
-                               pa.mass, pa.x_alpha, pa.x_n, pa.r_alpha, pa.lambda, pa.chord};
-      const double vals_b[] = {pb.EA, pb.EI_flat, pb.EI_edge, pb.GJ, pb.GA_flat, pb.GA_edge,
-                               pb.mass, pb.x_alpha, pb.x_n, pb.r_alpha, pb.lambda, pb.chord};
+      const double vals_a[] = {pa.EA,   pa.EI_flat, pa.EI_edge, pa.GJ,      pa.GA_flat, pa.GA_edge,
+                               pa.mass, pa.x_alpha, pa.x_n,     pa.r_alpha, pa.lambda,  pa.chord};
+      const double vals_b[] = {pb.EA,   pb.EI_flat, pb.EI_edge, pb.GJ,      pb.GA_flat, pb.GA_edge,
+                               pb.mass, pb.x_alpha, pb.x_n,     pb.r_alpha, pb.lambda,  pb.chord};
       for (std::size_t k = 0; k < std::size(vals_a); ++k) {
         if (!close(vals_a[k], vals_b[k], std::abs(vals_a[k]) + 1e-300)) return false;
       }

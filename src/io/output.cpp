@@ -70,8 +70,8 @@ void write_json(const std::string& path, const nlohmann::json& j) {
 
 bool run_gnuplot(const std::string& script_path, std::string* log) {
   // Scripts name their outputs relative to their own folder (they stay valid after commit()).
-  const fs::path script(script_path);
-  const std::string err = script_path + ".log";
+  const fs::path script = fs::absolute(script_path);
+  const std::string err = script.string() + ".log";
   const std::string cmd = "cd '" + script.parent_path().string() + "' && gnuplot '" +
                           script.filename().string() + "' 2> '" + err + "'";
   const int rc = std::system(cmd.c_str());

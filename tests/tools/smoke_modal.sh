@@ -4,7 +4,9 @@
 set -euo pipefail
 tool=$1 cfg=$2 out=$3
 rm -rf "$out"
-"$tool" "$cfg" --out "$out" --rpm-step 10 --plot --quiet
+mkdir -p "$(dirname "$out")"
+# run from the output's parent with a relative --out (plots must work with relative paths too)
+(cd "$(dirname "$out")" && "$tool" "$cfg" --out "$(basename "$out")" --rpm-step 10 --plot --quiet)
 for f in campbell.csv modes.csv resonance.csv summary.json modes.vtk; do
   [ -s "$out/$f" ] || { echo "missing $f"; exit 1; }
 done
