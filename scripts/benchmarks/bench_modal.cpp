@@ -77,10 +77,11 @@ int main(int argc, char** argv) {
     }
     double dl = 0.0;
     for (std::size_t i = 0; i < sp.modes.size(); ++i) {
-      dl = std::max(dl, std::abs(sp.modes[i].lambda - de.modes[i].lambda) / std::abs(de.modes[i].lambda));
+      dl = std::max(
+          dl, std::abs(sp.modes[i].lambda - de.modes[i].lambda) / std::abs(de.modes[i].lambda));
     }
-    std::printf("  %8d %8ld %12.3f %12.4f %10.0f %14.2e\n", n, static_cast<long>(2 * m.nD()), td, ts,
-                td / ts, dl);
+    std::printf("  %8d %8ld %12.3f %12.4f %10.0f %14.2e\n", n, static_cast<long>(2 * m.nD()), td,
+                ts, td / ts, dl);
     std::fflush(stdout);
     last_elements = n;
     last_speedup = td / ts;
