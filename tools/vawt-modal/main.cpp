@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   std::optional<double> rpm_min, rpm_max, rpm_step;
   std::optional<int> modes, elements, threads;
   bool no_coriolis = false, no_stiffening = false, no_softening = false, plot = false;
+  bool no_mass_offset = false;
   bool dense = false, quiet = false;
   app.add_option("config", config, "case config (YAML)")->required();
   app.add_option("--out", out_dir, "output directory")->required();
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   app.add_flag("--no-coriolis", no_coriolis, "drop the Coriolis matrix C");
   app.add_flag("--no-stiffening", no_stiffening, "drop the tension stiffening K_DD");
   app.add_flag("--no-softening", no_softening, "drop the centrifugal softening K_D");
+  app.add_flag("--no-mass-offset", no_mass_offset, "set the mass-centre offset x_alpha to zero");
   app.add_flag("--dense", dense, "use the dense reference eigensolver (small meshes)");
   app.add_flag("--plot", plot, "write campbell.png and modes.png with gnuplot");
   app.add_flag("--quiet", quiet, "print nothing but errors");
@@ -60,6 +62,7 @@ int main(int argc, char** argv) {
     if (no_coriolis) cs.modal.coriolis = false;
     if (no_stiffening) cs.modal.terms.stiffening = false;
     if (no_softening) cs.modal.terms.softening = false;
+    if (no_mass_offset) c.beam.mass_offset = false;
     cs.dense = dense;
     io::validate_modal(c.modal, [&](const std::string& key) -> std::string {
       if (key == "rpm_min" && rpm_min) return "--rpm-min";
