@@ -4,3 +4,6 @@ target_link_libraries(vawt_cli INTERFACE CLI11::CLI11)
 
 add_executable(vawt-modal vawt-modal/main.cpp)
 target_link_libraries(vawt-modal PRIVATE vawt::app vawt_cli vawt::warnings)
+
+add_executable(vawt-transient vawt-transient/main.cpp)
+target_link_libraries(vawt-transient PRIVATE vawt::app vawt_cli vawt::warnings)

@@ -2,3 +2,7 @@
 add_executable(bench_modal bench_modal.cpp)
 target_link_libraries(bench_modal PRIVATE vawt::io vawt::warnings)
 target_compile_definitions(bench_modal PRIVATE VAWT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_wake bench_wake.cpp)
+target_link_libraries(bench_wake PRIVATE vawt::app vawt::warnings)
+target_compile_definitions(bench_wake PRIVATE VAWT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -10,8 +10,8 @@
 
 namespace vawt::aero {
 
-using core::InputError;
 using core::format_number;
+using core::InputError;
 
 namespace {
 
@@ -44,8 +44,8 @@ struct Row {
 /// Validates and converts the rows of one block; mirrors alpha >= 0 data.
 AirfoilTable::Block make_block(const std::string& file, double re, std::vector<Row> rows) {
   if (rows.size() < 2) {
-    throw InputError(file + ": Re block " + format_number(re) + ": " +
-                     std::to_string(rows.size()) + " rows; expected a table of alpha, CL, CD");
+    throw InputError(file + ": Re block " + format_number(re) + ": " + std::to_string(rows.size()) +
+                     " rows; expected a table of alpha, CL, CD");
   }
   for (std::size_t i = 1; i < rows.size(); ++i) {
     if (rows[i].alpha_deg < rows[i - 1].alpha_deg) {
@@ -63,7 +63,8 @@ AirfoilTable::Block make_block(const std::string& file, double re, std::vector<R
   if (rows.front().alpha_deg >= 0.0) {  // symmetric section given for alpha >= 0 only
     std::vector<Row> mirrored;
     for (auto it = rows.rbegin(); it != rows.rend(); ++it) {
-      if (it->alpha_deg > 0.0) mirrored.push_back({-it->alpha_deg, -it->cl, it->cd, -it->cm, it->line});
+      if (it->alpha_deg > 0.0)
+        mirrored.push_back({-it->alpha_deg, -it->cl, it->cd, -it->cm, it->line});
     }
     mirrored.insert(mirrored.end(), rows.begin(), rows.end());
     rows.swap(mirrored);
@@ -171,10 +172,13 @@ AirfoilTable read_aerodyn(const std::string& path, const std::vector<std::string
       if (!(has(lines[i], " Re ") && first_number(lines[i], re_m))) continue;
       std::size_t j = i + 1;
       double nalf = 0.0;
-      while (j < lines.size() && !(has(lines[j], "NumAlf") && first_number(lines[j], nalf))) ++j;
-      if (j == lines.size()) throw InputError(path + ": table without NumAlf after line " + std::to_string(i + 1));
+      while (j < lines.size() && !(has(lines[j], "NumAlf") && first_number(lines[j], nalf)))
+        ++j;
+      if (j == lines.size())
+        throw InputError(path + ": table without NumAlf after line " + std::to_string(i + 1));
       std::vector<Row> rows;
-      for (std::size_t k = j + 1; k < lines.size() && static_cast<double>(rows.size()) < nalf; ++k) {
+      for (std::size_t k = j + 1; k < lines.size() && static_cast<double>(rows.size()) < nalf;
+           ++k) {
         Row r;
         if (parse_row(lines[k], r)) {
           r.line = static_cast<int>(k + 1);

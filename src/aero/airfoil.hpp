@@ -27,17 +27,17 @@
 namespace vawt::aero {
 
 struct Coefficients {
-  double cl = 0.0;           ///< lift coefficient [-]
-  double cd = 0.0;           ///< drag coefficient [-]
-  double cm = 0.0;           ///< quarter-chord moment coefficient [-]
-  int re_clamped = 0;        ///< -1 below the table's Re range, +1 above, 0 inside
+  double cl = 0.0;     ///< lift coefficient [-]
+  double cd = 0.0;     ///< drag coefficient [-]
+  double cm = 0.0;     ///< quarter-chord moment coefficient [-]
+  int re_clamped = 0;  ///< -1 below the table's Re range, +1 above, 0 inside
 };
 
 class AirfoilTable {
  public:
   struct Block {
-    double reynolds = 0.0;       ///< [-]
-    std::vector<double> alpha;   ///< [rad], non-decreasing, covering [-pi, pi]
+    double reynolds = 0.0;      ///< [-]
+    std::vector<double> alpha;  ///< [rad], non-decreasing, covering [-pi, pi]
     std::vector<double> cl, cd, cm;
   };
   AirfoilTable() = default;

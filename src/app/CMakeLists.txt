@@ -1,1 +1,1 @@
-vawt_module(app SOURCES modal_study.cpp DEPS vawt::io)
+vawt_module(app SOURCES modal_study.cpp rigid_study.cpp progress.cpp DEPS vawt::io)

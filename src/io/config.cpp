@@ -1,8 +1,10 @@
 #include "io/config.hpp"
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "core/units.hpp"
 #include "io/yaml_reader.hpp"
 #include "section/thin_walled.hpp"
 
@@ -347,10 +349,143 @@ auto with_file(const std::string& file, F&& f) -> decltype(f()) {
   }
 }
 
-Case read_case(const Node& root, const std::string& file) {
+/// An airfoil file: absolute, relative to the config's folder, or relative to the data directory.
+std::string resolve_data_file(const std::string& key, const std::string& name,
+                              const std::string& config_file, const LoadOptions& opt) {
+  namespace fs = std::filesystem;
+  const fs::path p(name);
+  std::vector<fs::path> tried;
+  if (p.is_absolute()) {
+    tried.push_back(p);
+  } else {
+    tried.push_back(fs::path(config_file).parent_path() / p);
+    std::string dir = opt.data_dir;
+    if (dir.empty()) {
+      if (const char* env = std::getenv("VAWT_DATA_DIR")) dir = env;
+    }
+    if (!dir.empty()) tried.push_back(fs::path(dir) / p);
+  }
+  for (const auto& t : tried) {
+    std::error_code ec;
+    if (fs::is_regular_file(t, ec)) return t.string();
+  }
+  std::string where;
+  for (const auto& t : tried)
+    where += (where.empty() ? "" : " or ") + t.string();
+  throw InputError(config_file + ": " + key, name,
+                   "an existing airfoil table file (looked for " + where +
+                       "; set --data-dir or VAWT_DATA_DIR for a data folder)");
+}
+
+AeroConfig read_aero(const std::optional<Node>& a, const Case& c, const std::string& file,
+                     const LoadOptions& opt) {
+  AeroConfig out;
+  if (!a) return out;
+  out.present = true;
+  a->expect_keys({"airfoil", "airfoil_reynolds", "chord_m", "elements", "reynolds",
+                  "fixed_reynolds", "clamp_reynolds", "pitch_deg", "near_wake", "velocity_point",
+                  "core_radius_over_chord", "core_growth_delta", "air_density_kg_m3",
+                  "kinematic_viscosity_m2_s", "iterations"});
+  aero::AeroParams& p = out.params;
+  p.path = c.path;
+  p.blades = c.blades;
+  out.airfoil_file = resolve_data_file(a->path() + ".airfoil",
+                                       a->text("airfoil", "an airfoil table file name"), file, opt);
+  auto table = std::make_shared<aero::AirfoilTable>(aero::load_airfoil(out.airfoil_file));
+  if (a->has("airfoil_reynolds")) {
+    table->override_reynolds(
+        a->positive("airfoil_reynolds", "the Reynolds number of a single-table file"));
+  }
+  p.airfoil = table;
+  const double section_chord = c.has_section ? c.sections.at(0.5).chord : 0.0;
+  p.chord = section_chord > 0.0
+                ? a->positive_or("chord_m", section_chord, "the chord in metres (> 0)")
+                : a->positive("chord_m", "the chord in metres (> 0; no section given)");
+  p.elements = a->integer_or("elements", 23, "an integer number of elements per blade (>= 1)");
+  if (p.elements < 1) {
+    throw InputError(a->path() + ".elements", std::to_string(p.elements), "at least 1 element");
+  }
+  p.fixed_reynolds = a->choice_or("reynolds", "variable", {"variable", "fixed"}) == "fixed";
+  if (p.fixed_reynolds) {
+    p.reynolds = a->positive("fixed_reynolds", "the Reynolds number of the fixed-Re mode");
+  }
+  p.clamp_reynolds = a->boolean_or("clamp_reynolds", true);
+  p.pitch = core::deg_to_rad(a->number_or("pitch_deg", 0.0, "a pitch angle in degrees"));
+  p.near_wake = a->choice_or("near_wake", "iterate", {"iterate", "lagged"}) == "lagged"
+                    ? aero::NearWake::kLagged
+                    : aero::NearWake::kIterate;
+  p.velocity_point = a->choice_or("velocity_point", "midpoint", {"midpoint", "ends"}) == "ends"
+                         ? aero::VelocityPoint::kElementEnds
+                         : aero::VelocityPoint::kMidpoint;
+  p.core_radius =
+      a->positive_or("core_radius_over_chord", 0.05, "a core radius over chord (> 0)") * p.chord;
+  p.core_growth_delta =
+      a->non_negative_or("core_growth_delta", p.core_growth_delta, "an eddy-viscosity factor >= 0");
+  p.air_density = a->positive_or("air_density_kg_m3", p.air_density, "a density in kg/m^3 (> 0)");
+  p.kinematic_viscosity = a->positive_or("kinematic_viscosity_m2_s", p.kinematic_viscosity,
+                                         "a kinematic viscosity in m^2/s (> 0)");
+  p.iterations = a->integer_or("iterations", p.iterations, "an integer number of iterations");
+  a->finish();
+  return out;
+}
+
+WindConfig read_wind(const std::optional<Node>& w) {
+  WindConfig out;
+  if (!w) return out;
+  w->expect_keys({"wind_speed_mps", "wind_speed_mph", "tsr"});
+  const int given = (w->has("wind_speed_mps") ? 1 : 0) + (w->has("wind_speed_mph") ? 1 : 0) +
+                    (w->has("tsr") ? 1 : 0);
+  if (given != 1) {
+    throw InputError(w->path(), std::to_string(given) + " of wind_speed_mps, wind_speed_mph, tsr",
+                     "exactly one of them");
+  }
+  if (w->has("tsr")) out.tsr = w->positive("tsr", "a tip-speed ratio (> 0)");
+  if (w->has("wind_speed_mps")) {
+    out.wind_speed_mps = w->positive("wind_speed_mps", "a wind speed in m/s (> 0)");
+  }
+  if (w->has("wind_speed_mph")) {
+    out.wind_speed_mps =
+        core::mph_to_mps(w->positive("wind_speed_mph", "a wind speed in mph (> 0)"));
+  }
+  w->finish();
+  return out;
+}
+
+TransientConfig read_transient(const std::optional<Node>& t) {
+  TransientConfig out;
+  if (!t) return out;
+  t->expect_keys({"revs", "steps_per_rev", "time_step_s", "duration_s", "stations_s_over_length",
+                  "wake_snapshots_deg"});
+  out.revs = t->integer_or("revs", out.revs, "an integer number of revolutions (>= 1)");
+  out.steps_per_rev = t->integer_or("steps_per_rev", out.steps_per_rev,
+                                    "an integer number of steps per revolution (>= 1)");
+  if (out.revs < 1) {
+    throw InputError(t->path() + ".revs", std::to_string(out.revs), "at least 1 revolution");
+  }
+  if (out.steps_per_rev < 1) {
+    throw InputError(t->path() + ".steps_per_rev", std::to_string(out.steps_per_rev),
+                     "at least 1 step per revolution (a positive time step)");
+  }
+  out.time_step_s = t->number_or("time_step_s", 0.0, "a time step in seconds");
+  out.duration_s = t->number_or("duration_s", 0.0, "a duration in seconds");
+  if (auto st = t->optional_child("stations_s_over_length")) {
+    out.stations.clear();
+    for (const Node& n : st->elements())
+      out.stations.push_back(n.as_number("a station s/l in [0, 1]"));
+  }
+  if (auto sn = t->optional_child("wake_snapshots_deg")) {
+    for (const Node& n : sn->elements())
+      out.snapshots_deg.push_back(n.as_number("an azimuth in degrees"));
+  }
+  t->finish();
+  return out;
+}
+
+Case read_case(const Node& root, const std::string& file, const LoadOptions& opt) {
   Case c;
   c.config_path = file;
-  root.expect_keys({"name", "rotor", "geometry", "section", "structure", "modal"});
+  root.expect_keys(
+      {"name", "rotor", "geometry", "section", "structure", "modal", "aero", "wind", "transient"});
   c.name = root.text_or("name", std::filesystem::path(file).stem().string(), "a case name");
   const Node rotor = root.child("rotor");
   rotor.expect_keys({"blades", "rotor_speed_rpm"});
@@ -358,13 +493,25 @@ Case read_case(const Node& root, const std::string& file) {
   if (c.blades < 1) {
     throw InputError(file + ": rotor.blades", std::to_string(c.blades), "at least 1 blade");
   }
-  c.rotor_speed_rpm = rotor.positive("rotor_speed_rpm", "the operating rotor speed in rpm (> 0)");
+  c.rotor_speed_rpm = rotor.number("rotor_speed_rpm", "the operating rotor speed in rpm (>= 0)");
+  if (!(c.rotor_speed_rpm >= 0.0)) {
+    throw InputError(file + ": rotor.rotor_speed_rpm", format_number(c.rotor_speed_rpm),
+                     "a rotor speed >= 0 rpm");
+  }
   rotor.finish();
   c.path = with_file(file, [&] { return read_geometry(root.child("geometry")); });
-  c.sections =
-      with_file(file, [&] { return read_sections(root.child("section"), c.section_info); });
+  if (root.has("section")) {
+    c.has_section = true;
+    c.sections =
+        with_file(file, [&] { return read_sections(root.child("section"), c.section_info); });
+  } else {
+    root.ignore("section");
+  }
   c.beam = read_structure(root.optional_child("structure"));
   c.modal = read_modal(root.optional_child("modal"));
+  c.aero = with_file(file, [&] { return read_aero(root.optional_child("aero"), c, file, opt); });
+  c.wind = with_file(file, [&] { return read_wind(root.optional_child("wind")); });
+  c.transient = with_file(file, [&] { return read_transient(root.optional_child("transient")); });
   root.finish();
   return c;
 }
@@ -401,12 +548,13 @@ void validate_modal(const ModalConfig& m,
   }
 }
 
-Case load_case(const std::string& config_path) {
-  return read_case(Node::load_file(config_path), config_path);
+Case load_case(const std::string& config_path, const LoadOptions& options) {
+  return read_case(Node::load_file(config_path), config_path, options);
 }
 
-Case load_case_from_string(const std::string& yaml, const std::string& name) {
-  return read_case(Node::load_string(yaml, name), name);
+Case load_case_from_string(const std::string& yaml, const std::string& name,
+                           const LoadOptions& options) {
+  return read_case(Node::load_string(yaml, name), name, options);
 }
 
 }  // namespace vawt::io

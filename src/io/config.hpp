@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "aero/vortex_model.hpp"
 #include "beam/beam_model.hpp"
 #include "geometry/blade_path.hpp"
 #include "modal/campbell.hpp"
@@ -24,22 +25,57 @@ struct ModalConfig {
   int harmonics = 6;                     ///< nP harmonics checked, n = 1..harmonics [-]
 };
 
+/// Aerodynamic model settings (config section "aero").
+struct AeroConfig {
+  bool present = false;      ///< the config has an "aero" section
+  aero::AeroParams params;   ///< everything but the operating point; path and blades filled in
+  std::string airfoil_file;  ///< the table read (resolved path)
+};
+
+/// Free stream (config section "wind"): a wind speed or a tip-speed ratio at the rotor speed.
+struct WindConfig {
+  double wind_speed_mps = 0.0;  ///< U_inf [m/s]; 0 if given as tsr
+  double tsr = 0.0;             ///< R Omega / U_inf [-]; 0 if given as a speed
+};
+
+/// Time marching (config section "transient").
+struct TransientConfig {
+  int revs = 10;                         ///< revolutions [-]
+  int steps_per_rev = 40;                ///< aerodynamic steps per revolution [-]
+  double time_step_s = 0.0;              ///< time step for a rotor at rest (rotor_speed_rpm: 0) [s]
+  double duration_s = 0.0;               ///< run time for a rotor at rest [s]
+  std::vector<double> stations = {0.5};  ///< s/l of the stations written to elements.csv [-]
+  std::vector<double> snapshots_deg;     ///< azimuths (cumulative) of wake snapshots [deg]
+};
+
 struct Case {
   std::string name;              ///< case name (config "name", default the file stem)
   std::string config_path;       ///< the file read
   int blades = 2;                ///< number of blades [-]
   double rotor_speed_rpm = 0.0;  ///< operating rotor speed [rpm]
   geometry::BladePathPtr path;
+  bool has_section = false;  ///< a "section" was given (the structure needs one)
   section::SectionTable sections;
   nlohmann::json section_info;  ///< what the section input was and what it gave (for summaries)
   beam::BeamOptions beam;
   ModalConfig modal;
+  AeroConfig aero;
+  WindConfig wind;
+  TransientConfig transient;
+};
+
+struct LoadOptions {
+  /// Where relative data files (airfoil tables) are looked for when they are not found relative
+  /// to the config file; empty: $VAWT_DATA_DIR if set.
+  std::string data_dir;
 };
 
 /// Reads and validates a config file. Throws core::InputError naming the file and key path.
-Case load_case(const std::string& config_path);
-/// Same from YAML text (tests); `name` stands for the file name in messages.
-Case load_case_from_string(const std::string& yaml, const std::string& name);
+Case load_case(const std::string& config_path, const LoadOptions& options = {});
+/// Same from YAML text (tests); `name` stands for the file name in messages and relative paths
+/// are taken from the current directory.
+Case load_case_from_string(const std::string& yaml, const std::string& name,
+                           const LoadOptions& options = {});
 
 /// Checks the modal settings (after command-line overrides): rpm range ascending and non-negative,
 /// positive step, at least one mode. `name_of` turns a key of the modal section ("rpm_max") into

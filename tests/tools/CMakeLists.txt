@@ -1,15 +1,33 @@
-# The tools run on every shipped config (smoke), and bad input gives exit status 2, a one-line
-# error naming the key, and no output files.
+# The tools run on every shipped config (smoke): vawt-modal on those with a section, vawt-transient
+# --rigid on those with an aero section. Bad input gives exit status 2, a one-line error naming
+# the key, and no output files.
 file(GLOB _configs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/configs/*.yaml)
 foreach(cfg IN LISTS _configs)
   get_filename_component(name ${cfg} NAME_WE)
-  add_test(NAME tools.smoke.vawt-modal.${name}
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke_modal.sh $<TARGET_FILE:vawt-modal> ${cfg}
-                   ${CMAKE_CURRENT_BINARY_DIR}/out/${name})
-  set_tests_properties(tools.smoke.vawt-modal.${name} PROPERTIES LABELS "smoke;tools" TIMEOUT 300)
+  file(STRINGS ${cfg} _has_section REGEX "^section:")
+  file(STRINGS ${cfg} _has_aero REGEX "^aero:")
+  if(_has_section)
+    add_test(NAME tools.smoke.vawt-modal.${name}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke_modal.sh $<TARGET_FILE:vawt-modal> ${cfg}
+                     ${CMAKE_CURRENT_BINARY_DIR}/out/modal-${name})
+    set_tests_properties(tools.smoke.vawt-modal.${name} PROPERTIES LABELS "smoke;tools" TIMEOUT 300)
+  endif()
+  if(_has_aero)
+    add_test(NAME tools.smoke.vawt-transient.${name}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke_transient.sh
+                     $<TARGET_FILE:vawt-transient> ${cfg}
+                     ${CMAKE_CURRENT_BINARY_DIR}/out/transient-${name})
+    set_tests_properties(tools.smoke.vawt-transient.${name} PROPERTIES LABELS "smoke;tools"
+                         TIMEOUT 300)
+  endif()
 endforeach()
 
 add_test(NAME tools.errors.vawt-modal
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs_modal.sh $<TARGET_FILE:vawt-modal>
                  ${PROJECT_SOURCE_DIR}/configs/sandia-17m.yaml ${CMAKE_CURRENT_BINARY_DIR}/bad)
 set_tests_properties(tools.errors.vawt-modal PROPERTIES LABELS "unit;tools" TIMEOUT 300)
+add_test(NAME tools.errors.vawt-transient
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs_transient.sh
+                 $<TARGET_FILE:vawt-transient> ${PROJECT_SOURCE_DIR}/configs/sandia-17m.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/bad-transient)
+set_tests_properties(tools.errors.vawt-transient PROPERTIES LABELS "unit;tools" TIMEOUT 300)

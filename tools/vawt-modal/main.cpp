@@ -44,6 +44,9 @@ int main(int argc, char** argv) {
 
   return cli::guarded("vawt-modal", [&] {
     io::Case c = io::load_case(config);
+    if (!c.has_section) {
+      throw core::InputError(config + ": section", "", "the blade's section for the structure");
+    }
     auto& cs = c.modal.campbell;
     if (rpm_min) cs.rpm_min = *rpm_min;
     if (rpm_max) cs.rpm_max = *rpm_max;

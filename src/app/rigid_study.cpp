@@ -1,0 +1,308 @@
+#include "app/rigid_study.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+
+#include "app/progress.hpp"
+#include "core/error.hpp"
+#include "core/units.hpp"
+
+namespace vawt::app {
+
+using core::InputError;
+using core::format_number;
+
+RigidSettings rigid_settings(const io::Case& c) {
+  if (!c.aero.present) {
+    throw InputError(c.config_path + ": aero", "",
+                     "an aero section (airfoil table, elements) for the aerodynamic run");
+  }
+  RigidSettings s;
+  s.params = c.aero.params;
+  s.omega = core::rpm_to_rad_s(c.rotor_speed_rpm);
+  s.revs = c.transient.revs;
+  s.steps_per_rev = c.transient.steps_per_rev;
+  s.time_step = c.transient.time_step_s;
+  s.duration = c.transient.duration_s;
+  s.stations = c.transient.stations;
+  s.snapshots_deg = c.transient.snapshots_deg;
+  for (double st : s.stations) {
+    if (!(st >= 0.0 && st <= 1.0)) {
+      throw InputError(c.config_path + ": transient.stations_s_over_length", format_number(st),
+                       "stations s/l in [0, 1]");
+    }
+  }
+  return s;
+}
+
+double wind_for_tsr(const RigidSettings& s, double tsr) {
+  return s.params.path->max_radius() * s.omega / tsr;
+}
+
+RigidRun run_rigid(const RigidSettings& s, double wind_speed, io::Staging* out) {
+  aero::OperatingPoint op;
+  op.omega = s.omega;
+  op.wind_speed = wind_speed;
+  long steps = 0;
+  if (s.omega > 0.0) {
+    if (s.revs < 1) throw InputError("transient.revs", std::to_string(s.revs), "at least 1 revolution");
+    if (s.steps_per_rev < 1) {
+      throw InputError("transient.steps_per_rev", std::to_string(s.steps_per_rev),
+                       "at least 1 step per revolution (a positive time step)");
+    }
+    op.dt = core::two_pi / (s.omega * s.steps_per_rev);
+    steps = static_cast<long>(s.revs) * s.steps_per_rev;
+  } else {
+    if (!(s.time_step > 0.0)) {
+      throw InputError("transient.time_step_s", format_number(s.time_step),
+                       "a positive time step in seconds for a rotor at rest");
+    }
+    if (!(s.duration > 0.0)) {
+      throw InputError("transient.duration_s", format_number(s.duration),
+                       "a positive duration in seconds for a rotor at rest");
+    }
+    op.dt = s.time_step;
+    steps = static_cast<long>(std::ceil(s.duration / s.time_step));
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  aero::VortexModel model(s.params, op);
+  RigidRun run;
+  run.wind_speed = wind_speed;
+  const double R = s.params.path->max_radius();
+  run.tsr = s.omega > 0.0 ? R * s.omega / wind_speed : 0.0;
+  const double q_area = 0.5 * s.params.air_density * model.swept_area();
+  const double L = s.params.path->length();
+  // stations: the element whose midpoint is nearest
+  std::vector<std::size_t> station_elem;
+  for (double st : s.stations) {
+    const double sv = st * L;
+    std::size_t best = 0;
+    double bd = 1e300;
+    const auto ne = static_cast<std::size_t>(s.params.elements);
+    for (std::size_t e = 0; e < ne; ++e) {
+      const double mid = (static_cast<double>(e) + 0.5) * L / static_cast<double>(ne);
+      if (std::abs(mid - sv) < bd) {
+        bd = std::abs(mid - sv);
+        best = e;
+      }
+    }
+    station_elem.push_back(best);
+  }
+  std::vector<double> snaps = s.snapshots_deg;
+  std::sort(snaps.begin(), snaps.end());
+  std::size_t next_snap = 0;
+  std::ostringstream label;
+  label << "vawt-transient";
+  if (run.tsr > 0.0) label << " (TSR " << run.tsr << ")";
+  // the wake grows by a row per step, so the work so far grows like steps^2
+  Progress progress(label.str(), steps, s.progress, 2.0);
+  const long last_rev_begin = s.omega > 0.0 ? steps - s.steps_per_rev : 0;
+  double sum_torque = 0.0;
+  long n_avg = 0;
+  for (long n = 0; n < steps; ++n) {
+    model.step();
+    StepRecord r;
+    r.time = model.time();
+    r.azimuth_deg = core::rad_to_deg(model.azimuth());
+    r.torque = model.torque();
+    r.power = model.power();
+    r.cp = r.power / (q_area * wind_speed * wind_speed * wind_speed);
+    run.steps.push_back(r);
+    if (n >= last_rev_begin) {
+      sum_torque += r.torque;
+      ++n_avg;
+    }
+    run.max_kelvin_residual = std::max(run.max_kelvin_residual, model.circulation_residual());
+    for (std::size_t b = 0; b < model.loads().size(); ++b) {
+      for (std::size_t k = 0; k < station_elem.size(); ++k) {
+        StationRecord sr;
+        sr.time = r.time;
+        sr.azimuth_deg = r.azimuth_deg;
+        sr.blade = static_cast<int>(b) + 1;
+        sr.s_over_l = s.stations[k];
+        sr.blade_azimuth_deg = r.azimuth_deg + 360.0 * static_cast<double>(b) / s.params.blades;
+        sr.load = model.loads()[b][station_elem[k]];
+        run.stations.push_back(sr);
+      }
+    }
+    while (out && next_snap < snaps.size() &&
+           r.azimuth_deg + 0.5 * core::rad_to_deg(s.omega * op.dt) >= snaps[next_snap]) {
+      std::ostringstream name;
+      name << "wake_" << std::lround(snaps[next_snap]) << "deg";
+      if (run.tsr > 0.0) name << "_tsr" << run.tsr;
+      name << ".vtp";
+      model.write_vtp(out->file(name.str()));
+      run.snapshots.push_back(name.str());
+      ++next_snap;
+    }
+    progress.update(n + 1);
+  }
+  progress.finish();
+  run.mean_torque = n_avg > 0 ? sum_torque / static_cast<double>(n_avg) : 0.0;
+  run.mean_power = s.omega * run.mean_torque;
+  run.cp = run.mean_power / (q_area * std::pow(wind_speed, 3));
+  run.cq = run.mean_torque / (q_area * R * wind_speed * wind_speed);
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  run.interactions = model.interactions();
+  run.re_clamped_low = model.re_clamped_low();
+  run.re_clamped_high = model.re_clamped_high();
+  run.final_wake_nodes = model.wake_nodes();
+  return run;
+}
+
+namespace {
+
+void plot_torque(const io::Case& c, const std::vector<RigidRun>& runs, const std::string& script) {
+  std::ofstream gp(script);
+  gp << "set terminal pngcairo size 1000,600 font ',11'\nset output 'torque.png'\n"
+     << "set title 'Rotor torque: " << c.name << "'\nset xlabel 'rotor azimuth [deg]'\n"
+     << "set ylabel 'torque [kN m]'\nset grid\nset key outside right\nplot ";
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    gp << "'-' w l lw 2 title 'TSR " << runs[i].tsr << "'" << (i + 1 < runs.size() ? ", " : "\n");
+  }
+  for (const auto& r : runs) {
+    for (const auto& st : r.steps) gp << st.azimuth_deg << ' ' << st.torque / 1e3 << '\n';
+    gp << "e\n";
+  }
+}
+
+void plot_elements(const io::Case& c, const RigidRun& run, const std::string& script) {
+  std::ofstream gp(script);
+  gp << "set terminal pngcairo size 1000,800 font ',11'\nset output 'elements.png'\n"
+     << "set multiplot layout 2,1 title 'Blade 1 at s/l = "
+     << (run.stations.empty() ? 0.5 : run.stations.front().s_over_l) << ": " << c.name
+     << " (TSR " << run.tsr << ")'\nset grid\nset xlabel 'blade azimuth [deg]'\n";
+  for (int k = 0; k < 2; ++k) {
+    gp << "set ylabel '" << (k == 0 ? "F+T = CT (UR/Uinf)^2" : "F+N = CN (UR/Uinf)^2")
+       << "'\nplot '-' w l lw 2 notitle\n";
+    const double s0 = run.stations.empty() ? 0.5 : run.stations.front().s_over_l;
+    for (const auto& st : run.stations) {
+      if (st.blade != 1 || st.s_over_l != s0) continue;
+      gp << st.blade_azimuth_deg << ' ' << (k == 0 ? st.load.ft_plus : st.load.fn_plus) << '\n';
+    }
+    gp << "e\n";
+  }
+  gp << "unset multiplot\n";
+}
+
+void plot_power_curve(const io::Case& c, const std::vector<RigidRun>& runs,
+                      const std::string& script) {
+  std::ofstream gp(script);
+  gp << "set terminal pngcairo size 900,600 font ',11'\nset output 'power_curve.png'\n"
+     << "set title 'Power curve: " << c.name << " at " << c.rotor_speed_rpm << " rpm'\n"
+     << "set xlabel 'tip-speed ratio R Omega / U [-]'\nset ylabel 'CP (last revolution) [-]'\n"
+     << "set grid\nplot '-' w lp pt 7 lw 2 title 'vawt free-vortex model'\n";
+  for (const auto& r : runs) gp << r.tsr << ' ' << r.cp << '\n';
+  gp << "e\n";
+}
+
+}  // namespace
+
+void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vector<RigidRun>& runs,
+                       io::Staging& out, bool plot, std::ostream& log) {
+  {
+    io::CsvWriter csv(out.file("performance.csv"),
+                      {"tsr", "time_s", "azimuth_deg", "torque_nm", "power_w", "cp"});
+    for (const auto& r : runs) {
+      for (const auto& st : r.steps) csv.row(r.tsr, st.time, st.azimuth_deg, st.torque, st.power, st.cp);
+    }
+    csv.close();
+  }
+  {
+    io::CsvWriter csv(out.file("elements.csv"),
+                      {"tsr", "time_s", "azimuth_deg", "blade", "s_over_length",
+                       "blade_azimuth_deg", "alpha_deg", "re", "cl", "cd", "ct", "cn", "ur_mps",
+                       "ft_plus", "fn_plus", "ft_n", "fn_n", "gamma_m2_s"});
+    for (const auto& r : runs) {
+      for (const auto& st : r.stations) {
+        const auto& L = st.load;
+        csv.row(r.tsr, st.time, st.azimuth_deg, st.blade, st.s_over_l, st.blade_azimuth_deg,
+                core::rad_to_deg(L.alpha), L.re, L.cl, L.cd, L.ct, L.cn, L.ur, L.ft_plus,
+                L.fn_plus, L.ft, L.fn, L.gamma);
+      }
+    }
+    csv.close();
+  }
+  {
+    io::CsvWriter csv(out.file("power_curve.csv"), {"tsr", "wind_speed_mps", "cp", "cq"});
+    for (const auto& r : runs) csv.row(r.tsr, r.wind_speed, r.cp, r.cq);
+    csv.close();
+  }
+  nlohmann::json points = nlohmann::json::array();
+  double seconds = 0.0, interactions = 0.0;
+  for (const auto& r : runs) {
+    seconds += r.seconds;
+    interactions += r.interactions;
+    points.push_back({{"tsr", r.tsr},
+                      {"wind_speed_mps", r.wind_speed},
+                      {"cp", r.cp},
+                      {"cq", r.cq},
+                      {"mean_torque_nm", r.mean_torque},
+                      {"mean_power_w", r.mean_power},
+                      {"run_time_s", r.seconds},
+                      {"interactions", r.interactions},
+                      {"re_clamped_below", r.re_clamped_low},
+                      {"re_clamped_above", r.re_clamped_high},
+                      {"kelvin_residual_max", r.max_kelvin_residual},
+                      {"wake_nodes", r.final_wake_nodes},
+                      {"snapshots", r.snapshots}});
+  }
+  const RigidRun& last = runs.back();
+  const auto& p = s.params;
+  nlohmann::json j = {
+      {"case", c.name},
+      {"config", c.config_path},
+      {"mode", "rigid"},
+      {"cp", last.cp},
+      {"cq", last.cq},
+      {"tsr", last.tsr},
+      {"wind_speed_mps", last.wind_speed},
+      {"rotor_speed_rpm", c.rotor_speed_rpm},
+      {"run_time_s", seconds},
+      {"interactions", interactions},
+      {"interactions_per_s", seconds > 0.0 ? interactions / seconds : 0.0},
+      {"model",
+       {{"blades", p.blades},
+        {"elements", p.elements},
+        {"chord_m", p.chord},
+        {"airfoil", c.aero.airfoil_file},
+        {"reynolds", p.fixed_reynolds ? "fixed" : "variable"},
+        {"fixed_reynolds", p.reynolds},
+        {"near_wake", p.near_wake == aero::NearWake::kIterate ? "iterate" : "lagged"},
+        {"velocity_point",
+         p.velocity_point == aero::VelocityPoint::kMidpoint ? "midpoint" : "ends"},
+        {"core_radius_m", p.core_radius > 0.0 ? p.core_radius : 0.05 * p.chord},
+        {"core_growth_delta", p.core_growth_delta},
+        {"swept_area_m2", p.path->swept_area()},
+        {"revs", s.revs},
+        {"steps_per_rev", s.steps_per_rev}}},
+      {"points", points}};
+  io::write_json(out.file("summary.json"), j);
+  if (plot) {
+    std::vector<std::string> scripts;
+    scripts.push_back(out.file("torque.gp"));
+    out.file("torque.png");
+    plot_torque(c, runs, scripts.back());
+    scripts.push_back(out.file("elements.gp"));
+    out.file("elements.png");
+    plot_elements(c, runs.front(), scripts.back());
+    if (runs.size() > 1) {
+      scripts.push_back(out.file("power_curve.gp"));
+      out.file("power_curve.png");
+      plot_power_curve(c, runs, scripts.back());
+    }
+    for (const auto& gp : scripts) {
+      std::string err;
+      if (!io::run_gnuplot(gp, &err)) {
+        log << "vawt-transient: warning: plotting " << gp.substr(gp.find_last_of('/') + 1)
+            << " failed (is gnuplot installed?): " << err << '\n';
+      }
+    }
+  }
+}
+
+}  // namespace vawt::app

@@ -1,0 +1,77 @@
+#pragma once
+/// \file
+/// The rigid-rotor aerodynamic run behind `vawt-transient --rigid`: the free-vortex model
+/// (aero/vortex_model.hpp) marched over the configured revolutions at one or several operating
+/// points, with torque, power and CP per step and per revolution, element loads at chosen
+/// stations, wake snapshots, and a power curve for a sweep in tip-speed ratio.
+///
+/// Outputs (write_rigid_study): performance.csv, elements.csv, power_curve.csv, summary.json,
+/// wake_<azimuth>deg.vtp snapshots, and with plots torque.png, elements.png, power_curve.png.
+///
+/// Usage:
+///   vawt::app::RigidSettings rs = vawt::app::rigid_settings(c);
+///   auto runs = vawt::app::run_rigid_sweep(c, rs, {4.36});
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "aero/vortex_model.hpp"
+#include "io/config.hpp"
+#include "io/output.hpp"
+
+namespace vawt::app {
+
+struct RigidSettings {
+  aero::AeroParams params;          ///< the model (from the config, with command-line overrides)
+  double omega = 0.0;               ///< rotor speed [rad/s]
+  int revs = 10;                    ///< revolutions [-]
+  int steps_per_rev = 40;           ///< steps per revolution [-]
+  double time_step = 0.0;           ///< [s], only for a rotor at rest
+  double duration = 0.0;            ///< [s], only for a rotor at rest
+  std::vector<double> stations;     ///< s/l of the recorded stations [-]
+  std::vector<double> snapshots_deg;  ///< cumulative rotor azimuths of wake snapshots [deg]
+  bool progress = true;             ///< progress bar on stderr
+};
+
+/// Settings from a case (aero, transient sections); throws core::InputError if the case has no
+/// aero section or the time stepping is invalid.
+RigidSettings rigid_settings(const io::Case& c);
+
+struct StepRecord {
+  double time = 0.0, azimuth_deg = 0.0, torque = 0.0, power = 0.0, cp = 0.0;
+};
+struct StationRecord {
+  double time = 0.0, azimuth_deg = 0.0;
+  int blade = 0;
+  double s_over_l = 0.0;
+  double blade_azimuth_deg = 0.0;
+  aero::ElementLoad load;
+};
+
+struct RigidRun {
+  double tsr = 0.0;          ///< R Omega / U_inf [-] (0 for a rotor at rest)
+  double wind_speed = 0.0;   ///< [m/s]
+  double cp = 0.0;           ///< CP averaged over the last revolution [-]
+  double cq = 0.0;           ///< CQ averaged over the last revolution [-]
+  double mean_torque = 0.0;  ///< over the last revolution [N m]
+  double mean_power = 0.0;   ///< over the last revolution [W]
+  std::vector<StepRecord> steps;
+  std::vector<StationRecord> stations;
+  std::vector<std::string> snapshots;  ///< file names written
+  double seconds = 0.0;        ///< wall time [s]
+  double interactions = 0.0;   ///< filament-point interactions
+  long re_clamped_low = 0, re_clamped_high = 0;
+  double max_kelvin_residual = 0.0;
+  std::size_t final_wake_nodes = 0;
+};
+
+/// Runs one operating point; `wind_speed` [m/s]. Snapshots go into `out` (may be null).
+RigidRun run_rigid(const RigidSettings& s, double wind_speed, io::Staging* out);
+
+/// Wind speed for a tip-speed ratio: U = R_max Omega / tsr.
+double wind_for_tsr(const RigidSettings& s, double tsr);
+
+void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vector<RigidRun>& runs,
+                       io::Staging& out, bool plot, std::ostream& log);
+
+}  // namespace vawt::app

@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# vawt-transient: bad configs and flags give exit status 2, a one-line error naming the problem,
+# and no output files (also for an error found during the run).
+set -uo pipefail
+tool=$1 good=$2 work=$3
+rm -rf "$work"
+mkdir -p "$work"
+fail=0
+cfgdir=$(dirname "$good")
+
+check() {  # check NAME EXPECTED_FRAGMENT -- ARGS...
+  local name=$1 frag=$2
+  shift 3
+  local out="$work/out-$name"
+  "$tool" "$@" --rigid --out "$out" --quiet >"$work/$name.stdout" 2>"$work/$name.stderr"
+  local rc=$?
+  local lines
+  lines=$(wc -l <"$work/$name.stderr")
+  if [ $rc -ne 2 ]; then
+    echo "FAIL $name: exit status $rc, expected 2"; cat "$work/$name.stderr"; fail=1
+  elif [ "$lines" -ne 1 ]; then
+    echo "FAIL $name: $lines lines of error output, expected 1:"; cat "$work/$name.stderr"; fail=1
+  elif ! grep -qF -- "$frag" "$work/$name.stderr"; then
+    echo "FAIL $name: error does not name '$frag':"; cat "$work/$name.stderr"; fail=1
+  elif [ -e "$out" ]; then
+    echo "FAIL $name: output directory was created"; fail=1
+  else
+    echo "ok   $name: $(cat "$work/$name.stderr")"
+  fi
+}
+
+# configs are written next to the shipped one so that its relative airfoil path still resolves
+mk() {  # mk NAME SED_EXPRESSION
+  sed -e "$2" "$good" >"$cfgdir/.bad-$1.yaml"
+}
+trap 'rm -f "$cfgdir"/.bad-*.yaml "$cfgdir"/.bad-*.dat' EXIT
+
+mk missing_airfoil 's|NACA_0015.dat|NACA_9999.dat|'
+check missing_airfoil NACA_9999.dat -- "$cfgdir/.bad-missing_airfoil.yaml"
+
+cat >"$cfgdir/.bad-descending.dat" <<'DAT'
+Reynolds Number: 1e6
+AOA (deg) CL CD Cm25
+-180 0 1 0
+5 0.5 0.01 0
+2 0.2 0.01 0
+180 0 1 0
+DAT
+mk alpha_order 's|airfoil: .*|airfoil: .bad-descending.dat|'
+check alpha_order ascending -- "$cfgdir/.bad-alpha_order.yaml"
+
+cat >"$cfgdir/.bad-highre.dat" <<'DAT'
+Reynolds Number: 5e7
+AOA (deg) CL CD Cm25
+-180 0 1 0
+0 0 0.01 0
+10 1 0.02 0
+180 0 1 0
+Reynolds Number: 9e7
+AOA (deg) CL CD Cm25
+-180 0 1 0
+0 0 0.01 0
+10 1 0.02 0
+180 0 1 0
+DAT
+mk re_range 's|airfoil: .*|airfoil: .bad-highre.dat\n  clamp_reynolds: false|'
+check re_range "clamp_reynolds is false" -- "$cfgdir/.bad-re_range.yaml" --revs 1 --steps-per-rev 8 --elements 4
+
+mk zero_blades 's|blades: 2|blades: 0|'
+check zero_blades rotor.blades -- "$cfgdir/.bad-zero_blades.yaml"
+mk zero_steps 's|steps_per_rev: 40|steps_per_rev: 0|'
+check zero_steps steps_per_rev -- "$cfgdir/.bad-zero_steps.yaml"
+check zero_steps_flag --steps-per-rev -- "$good" --steps-per-rev 0
+check bad_sweep --tsr-sweep -- "$good" --tsr-sweep 5:3:1
+check two_speeds "at most one" -- "$good" --tsr 4 --wind-speed 10
+exit $fail
