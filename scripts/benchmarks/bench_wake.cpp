@@ -13,8 +13,8 @@
 #include <random>
 #include <string>
 
-#include "app/rigid_study.hpp"
 #include "aero/biot_savart.hpp"
+#include "app/rigid_study.hpp"
 #include "core/units.hpp"
 #include "io/config.hpp"
 
@@ -46,7 +46,8 @@ int main(int argc, char** argv) {
       n = f.add_velocities(x.data(), y.data(), z.data(), nt, v, threads);
       best = std::min(best, std::chrono::duration<double>(clock_type::now() - t0).count());
     }
-    std::printf("  threads %d: %.3g interactions/s (%.3f s for %.3g)\n", threads, n / best, best, n);
+    std::printf("  threads %d: %.3g interactions/s (%.3f s for %.3g)\n", threads, n / best, best,
+                n);
   }
   if (kernel_only) return 0;
 
@@ -63,9 +64,10 @@ int main(int argc, char** argv) {
   const app::RigidRun run = app::run_rigid(s, app::wind_for_tsr(s, c.wind.tsr), nullptr);
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
-  std::printf("  wall time %.1f s (%.2f min), %.3g interactions (%.3g/s), CP %.4f, final wake "
-              "%zu nodes, peak memory %.0f MiB\n",
-              run.seconds, run.seconds / 60.0, run.interactions, run.interactions / run.seconds,
-              run.cp, run.final_wake_nodes, static_cast<double>(ru.ru_maxrss) / 1024.0);
+  std::printf(
+      "  wall time %.1f s (%.2f min), %.3g interactions (%.3g/s), CP %.4f, final wake "
+      "%zu nodes, peak memory %.0f MiB\n",
+      run.seconds, run.seconds / 60.0, run.interactions, run.interactions / run.seconds, run.cp,
+      run.final_wake_nodes, static_cast<double>(ru.ru_maxrss) / 1024.0);
   return 0;
 }

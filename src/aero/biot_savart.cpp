@@ -18,15 +18,16 @@ constexpr double kTinyDen = 1e-300;
 }  // namespace
 
 void FilamentSet::clear() {
-  for (auto* v : {&ax_, &ay_, &az_, &dx_, &dy_, &dz_, &g_, &rcl_}) v->clear();
+  for (auto* v : {&ax_, &ay_, &az_, &dx_, &dy_, &dz_, &g_, &rcl_})
+    v->clear();
 }
 
 void FilamentSet::reserve(std::size_t n) {
-  for (auto* v : {&ax_, &ay_, &az_, &dx_, &dy_, &dz_, &g_, &rcl_}) v->reserve(n);
+  for (auto* v : {&ax_, &ay_, &az_, &dx_, &dy_, &dz_, &g_, &rcl_})
+    v->reserve(n);
 }
 
-void FilamentSet::add(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double gamma,
-                      double rc) {
+void FilamentSet::add(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double gamma, double rc) {
   const Eigen::Vector3d d = b - a;
   const double l2 = d.squaredNorm();
   if (!(l2 > 0.0)) return;
@@ -43,11 +44,11 @@ void FilamentSet::add(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double
 namespace {
 
 /// The kernel over all filaments for one target (vectorized inner loop).
-inline __attribute__((always_inline)) void sum_at(double px, double py, double pz, std::size_t m, const double* __restrict ax,
-                   const double* __restrict ay, const double* __restrict az,
-                   const double* __restrict dx, const double* __restrict dy,
-                   const double* __restrict dz, const double* __restrict g,
-                   const double* __restrict rcl, double& ux, double& uy, double& uz) {
+inline __attribute__((always_inline)) void sum_at(
+    double px, double py, double pz, std::size_t m, const double* __restrict ax,
+    const double* __restrict ay, const double* __restrict az, const double* __restrict dx,
+    const double* __restrict dy, const double* __restrict dz, const double* __restrict g,
+    const double* __restrict rcl, double& ux, double& uy, double& uz) {
   double sx = 0.0, sy = 0.0, sz = 0.0;
 #pragma omp simd reduction(+ : sx, sy, sz)
   for (std::size_t j = 0; j < m; ++j) {
@@ -103,8 +104,8 @@ Eigen::Vector3d FilamentSet::velocity_at(const Eigen::Vector3d& p) const {
   return {ux, uy, uz};
 }
 
-double FilamentSet::add_velocities(const double* x, const double* y, const double* z,
-                                   std::size_t n, Eigen::Matrix3Xd& u, int threads) const {
+double FilamentSet::add_velocities(const double* x, const double* y, const double* z, std::size_t n,
+                                   Eigen::Matrix3Xd& u, int threads) const {
   const std::size_t m = size();
   // Chunks of targets per thread; each target's sum is computed whole by one thread, in filament
   // order, so the result does not depend on the thread count.

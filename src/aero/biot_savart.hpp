@@ -14,8 +14,9 @@
 /// Layout: filaments are stored as structure of arrays (start point, r0, Gamma/(4 pi),
 /// rc^2 |r0|^2) so that the inner loop over filaments vectorizes; targets are independent and are
 /// spread over OpenMP threads with a static schedule, each target's sum taken in the same order
-/// whatever the thread count (results do not depend on it, bit for bit). The target loop is compiled
-/// for AVX-512 and AVX2 besides the baseline and the widest the CPU has is chosen at load time.
+/// whatever the thread count (results do not depend on it, bit for bit). The target loop is
+/// compiled for AVX-512 and AVX2 besides the baseline and the widest the CPU has is chosen at load
+/// time.
 ///
 /// Usage:
 ///   vawt::aero::FilamentSet f;

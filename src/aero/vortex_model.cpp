@@ -1,8 +1,8 @@
 #include "aero/vortex_model.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <Eigen/Dense>
 #include <fstream>
 
 #include "core/error.hpp"
@@ -11,9 +11,9 @@
 
 namespace vawt::aero {
 
+using core::format_number;
 using core::InputError;
 using core::NumericalError;
-using core::format_number;
 
 namespace {
 constexpr double kAlphaLamb = 1.25643;
@@ -37,18 +37,21 @@ VortexModel::VortexModel(AeroParams params, OperatingPoint op)
   require(params_.kinematic_viscosity > 0.0, "aero.kinematic_viscosity_m2_s",
           params_.kinematic_viscosity, "> 0");
   if (params_.fixed_reynolds) {
-    require(params_.reynolds > 0.0, "aero.reynolds", params_.reynolds, "a positive Reynolds number");
+    require(params_.reynolds > 0.0, "aero.reynolds", params_.reynolds,
+            "a positive Reynolds number");
   }
   if (params_.core_radius <= 0.0) params_.core_radius = 0.05 * params_.chord;
   const double L = params_.path->length();
-  for (int k = 0; k <= params_.elements; ++k) s_node_.push_back(L * k / params_.elements);
+  for (int k = 0; k <= params_.elements; ++k)
+    s_node_.push_back(L * k / params_.elements);
   blades_.resize(static_cast<std::size_t>(params_.blades));
   for (int b = 0; b < params_.blades; ++b) {
     Blade& bl = blades_[static_cast<std::size_t>(b)];
     bl.phase = core::two_pi * b / params_.blades;
     bl.gamma.assign(static_cast<std::size_t>(params_.elements), 0.0);
   }
-  loads_.assign(blades_.size(), std::vector<ElementLoad>(static_cast<std::size_t>(params_.elements)));
+  loads_.assign(blades_.size(),
+                std::vector<ElementLoad>(static_cast<std::size_t>(params_.elements)));
   area_ = params_.path->swept_area();
 }
 
@@ -139,7 +142,8 @@ void VortexModel::evaluate_loads() {
   const std::size_t n_targets = n_nodes + (at_ends ? 0 : nel);
   std::vector<Eigen::Vector3d> target(n_targets);
   for (std::size_t b = 0; b < nb; ++b) {
-    for (std::size_t j = 0; j < nn; ++j) target[b * nn + j] = blades_[b].node[j];
+    for (std::size_t j = 0; j < nn; ++j)
+      target[b * nn + j] = blades_[b].node[j];
     if (!at_ends) {
       for (std::size_t e = 0; e < ne; ++e) {
         target[n_nodes + b * ne + e] = 0.5 * (blades_[b].node[e] + blades_[b].node[e + 1]);
@@ -153,7 +157,8 @@ void VortexModel::evaluate_loads() {
     z[i] = target[i].z();
   }
   Eigen::Matrix3Xd u_far = Eigen::Matrix3Xd::Zero(3, static_cast<Eigen::Index>(n_targets));
-  interactions_ += far_.add_velocities(x.data(), y.data(), z.data(), n_targets, u_far, params_.threads);
+  interactions_ +=
+      far_.add_velocities(x.data(), y.data(), z.data(), n_targets, u_far, params_.threads);
 
   // Element evaluation: the far-wake velocity u0_e, and the bound rings' influence A (velocity at
   // element e per unit circulation of ring f), averaged over the ends or at the midpoint.
@@ -166,7 +171,8 @@ void VortexModel::evaluate_loads() {
   };
   std::vector<Eigen::Vector3d> u0(nel);
   for (std::size_t b = 0; b < nb; ++b) {
-    for (std::size_t e = 0; e < ne; ++e) u0[b * ne + e] = element_value(u_far, b, e);
+    for (std::size_t e = 0; e < ne; ++e)
+      u0[b * ne + e] = element_value(u_far, b, e);
   }
   std::vector<Eigen::Matrix3Xd> A(nel, Eigen::Matrix3Xd::Zero(3, static_cast<Eigen::Index>(nel)));
   if (has_wake) {
@@ -235,7 +241,8 @@ void VortexModel::evaluate_loads() {
   // optionally the derivative of each element's G with respect to its velocity.
   Eigen::VectorXd gamma(static_cast<Eigen::Index>(nel));
   for (std::size_t b = 0; b < nb; ++b) {
-    for (std::size_t e = 0; e < ne; ++e) gamma(static_cast<Eigen::Index>(b * ne + e)) = blades_[b].gamma[e];
+    for (std::size_t e = 0; e < ne; ++e)
+      gamma(static_cast<Eigen::Index>(b * ne + e)) = blades_[b].gamma[e];
   }
   long low = 0, high = 0;
   std::vector<Eigen::RowVector3d> dG_du(nel);
@@ -303,8 +310,10 @@ void VortexModel::evaluate_loads() {
     for (int it = 0; it < params_.iterations; ++it) {
       const double scale = std::max(G.cwiseAbs().maxCoeff(), 1e-300);
       if (R.cwiseAbs().maxCoeff() <= params_.iteration_tolerance * scale) break;
-      Eigen::MatrixXd J = Eigen::MatrixXd::Identity(static_cast<Eigen::Index>(nel), static_cast<Eigen::Index>(nel));
-      for (std::size_t k = 0; k < nel; ++k) J.row(static_cast<Eigen::Index>(k)) -= dG_du[k] * A[k];
+      Eigen::MatrixXd J =
+          Eigen::MatrixXd::Identity(static_cast<Eigen::Index>(nel), static_cast<Eigen::Index>(nel));
+      for (std::size_t k = 0; k < nel; ++k)
+        J.row(static_cast<Eigen::Index>(k)) -= dG_du[k] * A[k];
       const Eigen::VectorXd delta = J.partialPivLu().solve(-R);
       double lambda = 1.0;
       Eigen::VectorXd trial, Gt, Rt;
@@ -349,7 +358,8 @@ void VortexModel::evaluate_loads() {
     for (std::size_t j = 0; j < nn; ++j) {
       blades_[b].node_u[j] = un.col(static_cast<Eigen::Index>(b * nn + j));
     }
-    for (const ElementLoad& L : loads_[b]) torque_ += L.r * L.ft;
+    for (const ElementLoad& L : loads_[b])
+      torque_ += L.r * L.ft;
   }
 }
 
@@ -422,7 +432,8 @@ double VortexModel::circulation_residual() const {
 
 std::size_t VortexModel::wake_nodes() const {
   std::size_t n = 0;
-  for (const Blade& b : blades_) n += b.rows.size() * s_node_.size();
+  for (const Blade& b : blades_)
+    n += b.rows.size() * s_node_.size();
   return n;
 }
 
@@ -460,20 +471,26 @@ void VortexModel::write_vtp(const std::string& path) const {
   os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
         "byte_order=\"LittleEndian\">\n<PolyData>\n<Piece NumberOfPoints=\""
      << pts.size() << "\" NumberOfLines=\"" << lines.size() << "\">\n";
-  os << "<PointData Scalars=\"age_s\"><DataArray type=\"Float64\" Name=\"age_s\" format=\"ascii\">\n";
-  for (double a : age) os << a << ' ';
+  os << "<PointData Scalars=\"age_s\"><DataArray type=\"Float64\" Name=\"age_s\" "
+        "format=\"ascii\">\n";
+  for (double a : age)
+    os << a << ' ';
   os << "\n</DataArray></PointData>\n";
   os << "<CellData Scalars=\"gamma_m2_s\"><DataArray type=\"Float64\" Name=\"gamma_m2_s\" "
         "format=\"ascii\">\n";
-  for (double g : gam) os << g << ' ';
+  for (double g : gam)
+    os << g << ' ';
   os << "\n</DataArray></CellData>\n<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" "
         "format=\"ascii\">\n";
-  for (const auto& p : pts) os << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+  for (const auto& p : pts)
+    os << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
   os << "</DataArray></Points>\n<Lines><DataArray type=\"Int64\" Name=\"connectivity\" "
         "format=\"ascii\">\n";
-  for (const auto& l : lines) os << l[0] << ' ' << l[1] << '\n';
+  for (const auto& l : lines)
+    os << l[0] << ' ' << l[1] << '\n';
   os << "</DataArray><DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  for (std::size_t i = 0; i < lines.size(); ++i) os << 2 * (i + 1) << ' ';
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    os << 2 * (i + 1) << ' ';
   os << "\n</DataArray></Lines>\n</Piece>\n</PolyData>\n</VTKFile>\n";
 }
 

@@ -9,7 +9,8 @@
 ///  2. relative velocity at each node UR = U_inf i - Omega j x X + u_ind (eq. 3.3), element value
 ///     the mean of its two ends; alpha, Re (eq. 3.4), CL, CD from the table, CT, CN (eq. 3.5);
 ///     bound circulation Gamma_B = CL C |UR| / 2 (eq. 3.6);
-///  3. loads F_T = rho C le CT UR^2 / 2, F_N likewise, torque Q = sum r F_T, P = Omega Q (3.14-3.17);
+///  3. loads F_T = rho C le CT UR^2 / 2, F_N likewise, torque Q = sum r F_T, P = Omega Q
+///  (3.14-3.17);
 ///  4. the wake nodes convect with their local velocity, Adams-Bashforth 2 (eq. 3.10), forward
 ///     Euler on a node's first step (eq. 3.11); the blade's bound line is released as a new row.
 ///
@@ -59,24 +60,24 @@ enum class NearWake { kIterate, kLagged };
 enum class VelocityPoint { kMidpoint, kElementEnds };
 
 struct AeroParams {
-  geometry::BladePathPtr path;     ///< quarter-chord line of each blade
-  int blades = 2;                  ///< NB [-]
-  int elements = 23;               ///< NE per blade [-]
-  double chord = 0.61;             ///< C [m]
-  double pitch = 0.0;              ///< blade preset pitch, chord turned about s toward n [rad]
+  geometry::BladePathPtr path;  ///< quarter-chord line of each blade
+  int blades = 2;               ///< NB [-]
+  int elements = 23;            ///< NE per blade [-]
+  double chord = 0.61;          ///< C [m]
+  double pitch = 0.0;           ///< blade preset pitch, chord turned about s toward n [rad]
   std::shared_ptr<const AirfoilTable> airfoil;
-  bool fixed_reynolds = false;     ///< VDART3's single-Re mode
-  double reynolds = 3e5;           ///< the Re used in fixed mode [-]
-  bool clamp_reynolds = true;      ///< outside the table's Re range: clamp (true) or fail
-  double air_density = 1.225;      ///< rho [kg/m^3]
+  bool fixed_reynolds = false;             ///< VDART3's single-Re mode
+  double reynolds = 3e5;                   ///< the Re used in fixed mode [-]
+  bool clamp_reynolds = true;              ///< outside the table's Re range: clamp (true) or fail
+  double air_density = 1.225;              ///< rho [kg/m^3]
   double kinematic_viscosity = 1.4607e-5;  ///< nu [m^2/s], ISA sea level (mu 1.7894e-5, rho 1.225)
-  double core_radius = 0.0;        ///< rc0 [m]; 0: 5 % of the chord
-  double core_growth_delta = 100;  ///< eddy-viscosity factor delta of the core growth [-]
+  double core_radius = 0.0;                ///< rc0 [m]; 0: 5 % of the chord
+  double core_growth_delta = 100;          ///< eddy-viscosity factor delta of the core growth [-]
   NearWake near_wake = NearWake::kIterate;
   VelocityPoint velocity_point = VelocityPoint::kMidpoint;
-  int iterations = 20;             ///< Newton iterations at most (kIterate)
+  int iterations = 20;                 ///< Newton iterations at most (kIterate)
   double iteration_tolerance = 1e-10;  ///< stop when max |Gamma - G(Gamma)| < tol max |G|
-  int threads = 0;                 ///< OpenMP threads (0: default)
+  int threads = 0;                     ///< OpenMP threads (0: default)
 };
 
 struct OperatingPoint {
@@ -87,16 +88,16 @@ struct OperatingPoint {
 
 /// Aerodynamic state of one element at the current step.
 struct ElementLoad {
-  double s_mid = 0.0;   ///< arc length of the element midpoint [m]
-  double r = 0.0;       ///< radius of the midpoint [m]
-  double length = 0.0;  ///< le [m]
-  double alpha = 0.0;   ///< angle of attack [rad]
-  double re = 0.0;      ///< Reynolds number [-]
+  double s_mid = 0.0;                             ///< arc length of the element midpoint [m]
+  double r = 0.0;                                 ///< radius of the midpoint [m]
+  double length = 0.0;                            ///< le [m]
+  double alpha = 0.0;                             ///< angle of attack [rad]
+  double re = 0.0;                                ///< Reynolds number [-]
   double cl = 0.0, cd = 0.0, ct = 0.0, cn = 0.0;  ///< coefficients [-]
-  double ur = 0.0;      ///< in-plane relative speed |UR| [m/s]
-  double gamma = 0.0;   ///< bound circulation [m^2/s]
-  double ft = 0.0;      ///< tangential force F_T (forward, along -c) [N]
-  double fn = 0.0;      ///< normal force F_N (along n) [N]
+  double ur = 0.0;                                ///< in-plane relative speed |UR| [m/s]
+  double gamma = 0.0;                             ///< bound circulation [m^2/s]
+  double ft = 0.0;                                ///< tangential force F_T (forward, along -c) [N]
+  double fn = 0.0;                                ///< normal force F_N (along n) [N]
   double ft_plus = 0.0, fn_plus = 0.0;  ///< F+T = CT (UR/U_inf)^2, F+N = CN (UR/U_inf)^2 [-]
   Eigen::Vector3d u_induced = Eigen::Vector3d::Zero();  ///< wake-induced velocity, inertial [m/s]
 };
@@ -114,7 +115,7 @@ class VortexModel {
   int steps_done() const { return steps_; }
   /// Loads of the last step, [blade][element].
   const std::vector<std::vector<ElementLoad>>& loads() const { return loads_; }
-  double torque() const { return torque_; }  ///< [N m]
+  double torque() const { return torque_; }             ///< [N m]
   double power() const { return op_.omega * torque_; }  ///< [W]
   double swept_area() const { return area_; }           ///< A_F [m^2]
   const AeroParams& params() const { return params_; }
@@ -139,15 +140,15 @@ class VortexModel {
     std::vector<Eigen::Vector3d> x;       ///< node positions [m]
     std::vector<Eigen::Vector3d> u_prev;  ///< induced velocity of the previous step [m/s]
     bool has_prev = false;
-    double birth = 0.0;                   ///< release time [s]
+    double birth = 0.0;  ///< release time [s]
   };
   struct Blade {
-    double phase = 0.0;                   ///< 2 pi (BN - 1) / NB [rad]
-    std::vector<Row> rows;                ///< wake rows, oldest first
+    double phase = 0.0;                     ///< 2 pi (BN - 1) / NB [rad]
+    std::vector<Row> rows;                  ///< wake rows, oldest first
     std::vector<std::vector<double>> ring;  ///< ring[k][e]: between rows k and k+1 [m^2/s]
-    std::vector<Eigen::Vector3d> node;    ///< blade nodes now [m]
-    std::vector<Eigen::Vector3d> node_u;  ///< induced velocity at the blade nodes [m/s]
-    std::vector<double> gamma;            ///< bound circulation per element [m^2/s]
+    std::vector<Eigen::Vector3d> node;      ///< blade nodes now [m]
+    std::vector<Eigen::Vector3d> node_u;    ///< induced velocity at the blade nodes [m/s]
+    std::vector<double> gamma;              ///< bound circulation per element [m^2/s]
   };
 
   void place_blades(double t);
@@ -159,7 +160,7 @@ class VortexModel {
 
   AeroParams params_;
   OperatingPoint op_;
-  std::vector<double> s_node_;   ///< arc length of the NE + 1 nodes [m]
+  std::vector<double> s_node_;  ///< arc length of the NE + 1 nodes [m]
   std::vector<Blade> blades_;
   FilamentSet far_, near_;
   std::vector<std::vector<ElementLoad>> loads_;

@@ -33,8 +33,8 @@ void Progress::update(long done) {
     const int decile = static_cast<int>(frac * 10.0);
     if (decile == last_decile_) return;
     last_decile_ = decile;
-    std::fprintf(stderr, "%s: %3.0f %%, %.1f s elapsed, ETA %.1f s\n", label_.c_str(),
-                 100.0 * frac, elapsed, eta);
+    std::fprintf(stderr, "%s: %3.0f %%, %.1f s elapsed, ETA %.1f s\n", label_.c_str(), 100.0 * frac,
+                 elapsed, eta);
   }
   shown_ = true;
 }

@@ -13,8 +13,8 @@
 
 namespace vawt::app {
 
-using core::InputError;
 using core::format_number;
+using core::InputError;
 
 RigidSettings rigid_settings(const io::Case& c) {
   if (!c.aero.present) {
@@ -49,7 +49,8 @@ RigidRun run_rigid(const RigidSettings& s, double wind_speed, io::Staging* out) 
   op.wind_speed = wind_speed;
   long steps = 0;
   if (s.omega > 0.0) {
-    if (s.revs < 1) throw InputError("transient.revs", std::to_string(s.revs), "at least 1 revolution");
+    if (s.revs < 1)
+      throw InputError("transient.revs", std::to_string(s.revs), "at least 1 revolution");
     if (s.steps_per_rev < 1) {
       throw InputError("transient.steps_per_rev", std::to_string(s.steps_per_rev),
                        "at least 1 step per revolution (a positive time step)");
@@ -165,7 +166,8 @@ void plot_torque(const io::Case& c, const std::vector<RigidRun>& runs, const std
     gp << "'-' w l lw 2 title 'TSR " << runs[i].tsr << "'" << (i + 1 < runs.size() ? ", " : "\n");
   }
   for (const auto& r : runs) {
-    for (const auto& st : r.steps) gp << st.azimuth_deg << ' ' << st.torque / 1e3 << '\n';
+    for (const auto& st : r.steps)
+      gp << st.azimuth_deg << ' ' << st.torque / 1e3 << '\n';
     gp << "e\n";
   }
 }
@@ -174,8 +176,8 @@ void plot_elements(const io::Case& c, const RigidRun& run, const std::string& sc
   std::ofstream gp(script);
   gp << "set terminal pngcairo size 1000,800 font ',11'\nset output 'elements.png'\n"
      << "set multiplot layout 2,1 title 'Blade 1 at s/l = "
-     << (run.stations.empty() ? 0.5 : run.stations.front().s_over_l) << ": " << c.name
-     << " (TSR " << run.tsr << ")'\nset grid\nset xlabel 'blade azimuth [deg]'\n";
+     << (run.stations.empty() ? 0.5 : run.stations.front().s_over_l) << ": " << c.name << " (TSR "
+     << run.tsr << ")'\nset grid\nset xlabel 'blade azimuth [deg]'\n";
   for (int k = 0; k < 2; ++k) {
     gp << "set ylabel '" << (k == 0 ? "F+T = CT (UR/Uinf)^2" : "F+N = CN (UR/Uinf)^2")
        << "'\nplot '-' w l lw 2 notitle\n";
@@ -196,7 +198,8 @@ void plot_power_curve(const io::Case& c, const std::vector<RigidRun>& runs,
      << "set title 'Power curve: " << c.name << " at " << c.rotor_speed_rpm << " rpm'\n"
      << "set xlabel 'tip-speed ratio R Omega / U [-]'\nset ylabel 'CP (last revolution) [-]'\n"
      << "set grid\nplot '-' w lp pt 7 lw 2 title 'vawt free-vortex model'\n";
-  for (const auto& r : runs) gp << r.tsr << ' ' << r.cp << '\n';
+  for (const auto& r : runs)
+    gp << r.tsr << ' ' << r.cp << '\n';
   gp << "e\n";
 }
 
@@ -208,7 +211,8 @@ void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vec
     io::CsvWriter csv(out.file("performance.csv"),
                       {"tsr", "time_s", "azimuth_deg", "torque_nm", "power_w", "cp"});
     for (const auto& r : runs) {
-      for (const auto& st : r.steps) csv.row(r.tsr, st.time, st.azimuth_deg, st.torque, st.power, st.cp);
+      for (const auto& st : r.steps)
+        csv.row(r.tsr, st.time, st.azimuth_deg, st.torque, st.power, st.cp);
     }
     csv.close();
   }
@@ -221,15 +225,37 @@ void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vec
       for (const auto& st : r.stations) {
         const auto& L = st.load;
         csv.row(r.tsr, st.time, st.azimuth_deg, st.blade, st.s_over_l, st.blade_azimuth_deg,
-                core::rad_to_deg(L.alpha), L.re, L.cl, L.cd, L.ct, L.cn, L.ur, L.ft_plus,
-                L.fn_plus, L.ft, L.fn, L.gamma);
+                core::rad_to_deg(L.alpha), L.re, L.cl, L.cd, L.ct, L.cn, L.ur, L.ft_plus, L.fn_plus,
+                L.ft, L.fn, L.gamma);
+      }
+    }
+    csv.close();
+  }
+  {
+    // CP, CQ and torque averaged over each revolution (thesis eq. 3.16)
+    io::CsvWriter csv(out.file("revolutions.csv"),
+                      {"tsr", "revolution", "torque_mean_nm", "power_mean_w", "cp", "cq"});
+    const double q_area = 0.5 * s.params.air_density * s.params.path->swept_area();
+    const double R = s.params.path->max_radius();
+    const auto spr = static_cast<std::size_t>(std::max(1, s.steps_per_rev));
+    for (const auto& r : runs) {
+      if (!(s.omega > 0.0)) continue;
+      for (std::size_t k = 0; k + spr <= r.steps.size(); k += spr) {
+        double tq = 0.0;
+        for (std::size_t i = k; i < k + spr; ++i)
+          tq += r.steps[i].torque;
+        tq /= static_cast<double>(spr);
+        const double u = r.wind_speed;
+        csv.row(r.tsr, k / spr + 1, tq, s.omega * tq, s.omega * tq / (q_area * u * u * u),
+                tq / (q_area * R * u * u));
       }
     }
     csv.close();
   }
   {
     io::CsvWriter csv(out.file("power_curve.csv"), {"tsr", "wind_speed_mps", "cp", "cq"});
-    for (const auto& r : runs) csv.row(r.tsr, r.wind_speed, r.cp, r.cq);
+    for (const auto& r : runs)
+      csv.row(r.tsr, r.wind_speed, r.cp, r.cq);
     csv.close();
   }
   nlohmann::json points = nlohmann::json::array();

@@ -22,15 +22,15 @@
 namespace vawt::app {
 
 struct RigidSettings {
-  aero::AeroParams params;          ///< the model (from the config, with command-line overrides)
-  double omega = 0.0;               ///< rotor speed [rad/s]
-  int revs = 10;                    ///< revolutions [-]
-  int steps_per_rev = 40;           ///< steps per revolution [-]
-  double time_step = 0.0;           ///< [s], only for a rotor at rest
-  double duration = 0.0;            ///< [s], only for a rotor at rest
-  std::vector<double> stations;     ///< s/l of the recorded stations [-]
+  aero::AeroParams params;            ///< the model (from the config, with command-line overrides)
+  double omega = 0.0;                 ///< rotor speed [rad/s]
+  int revs = 10;                      ///< revolutions [-]
+  int steps_per_rev = 40;             ///< steps per revolution [-]
+  double time_step = 0.0;             ///< [s], only for a rotor at rest
+  double duration = 0.0;              ///< [s], only for a rotor at rest
+  std::vector<double> stations;       ///< s/l of the recorded stations [-]
   std::vector<double> snapshots_deg;  ///< cumulative rotor azimuths of wake snapshots [deg]
-  bool progress = true;             ///< progress bar on stderr
+  bool progress = true;               ///< progress bar on stderr
 };
 
 /// Settings from a case (aero, transient sections); throws core::InputError if the case has no
@@ -58,8 +58,8 @@ struct RigidRun {
   std::vector<StepRecord> steps;
   std::vector<StationRecord> stations;
   std::vector<std::string> snapshots;  ///< file names written
-  double seconds = 0.0;        ///< wall time [s]
-  double interactions = 0.0;   ///< filament-point interactions
+  double seconds = 0.0;                ///< wall time [s]
+  double interactions = 0.0;           ///< filament-point interactions
   long re_clamped_low = 0, re_clamped_high = 0;
   double max_kelvin_residual = 0.0;
   std::size_t final_wake_nodes = 0;

@@ -15,7 +15,9 @@ using namespace vawt;
 using core::deg_to_rad;
 
 namespace {
-std::string table(const std::string& rel) { return test::shared_path("data/airfoils/" + rel); }
+std::string table(const std::string& rel) {
+  return test::shared_path("data/airfoils/" + rel);
+}
 
 std::string write_temp(const std::string& name, const std::string& text) {
   const auto dir = std::filesystem::temp_directory_path() / "vawt_airfoil_tests";
@@ -39,7 +41,8 @@ TEST(Airfoil, CactusNaca0015MatchesTheDataReadme) {
   ASSERT_EQ(t.blocks().size(), 11u);
   EXPECT_DOUBLE_EQ(t.min_reynolds(), 1e4);
   EXPECT_DOUBLE_EQ(t.max_reynolds(), 1e7);
-  for (const auto& b : t.blocks()) EXPECT_EQ(b.alpha.size(), 117u);
+  for (const auto& b : t.blocks())
+    EXPECT_EQ(b.alpha.size(), 117u);
   // README sanity table (linear in alpha, at the table's own Re): 3 decimals as printed
   EXPECT_NEAR(t.at(deg_to_rad(10), 3.6e5).cl, 0.944, 5e-4);
   EXPECT_NEAR(t.at(deg_to_rad(10), 3.6e5).cd, 0.0191, 5e-5);
@@ -108,13 +111,14 @@ TEST(Airfoil, LogLinearInReynoldsAndClamping) {
 
 TEST(Airfoil, BlocksOnTheirOwnAlphaGrids) {
   // Two blocks with different alpha grids: each is interpolated on its own grid first.
-  const std::string text = "Title: grids\n" +
-                           cactus_block(1e5, {{-180, 0, 1}, {0, 0, 0.01}, {10, 1.0, 0.02}, {180, 0, 1}}) +
-                           cactus_block(1e6, {{-180, 0, 1}, {0, 0, 0.01}, {5, 0.6, 0.01}, {20, 1.2, 0.2}, {180, 0, 1}});
+  const std::string text =
+      "Title: grids\n" +
+      cactus_block(1e5, {{-180, 0, 1}, {0, 0, 0.01}, {10, 1.0, 0.02}, {180, 0, 1}}) +
+      cactus_block(1e6, {{-180, 0, 1}, {0, 0, 0.01}, {5, 0.6, 0.01}, {20, 1.2, 0.2}, {180, 0, 1}});
   const auto t = aero::load_airfoil(write_temp("grids.dat", text));
   const double a = deg_to_rad(5);
-  EXPECT_NEAR(t.at(a, 1e5).cl, 0.5, 1e-12);   // on block 1's grid: half way to 10 deg
-  EXPECT_NEAR(t.at(a, 1e6).cl, 0.6, 1e-12);   // a node of block 2
+  EXPECT_NEAR(t.at(a, 1e5).cl, 0.5, 1e-12);  // on block 1's grid: half way to 10 deg
+  EXPECT_NEAR(t.at(a, 1e6).cl, 0.6, 1e-12);  // a node of block 2
   EXPECT_NEAR(t.at(a, std::sqrt(1e11)).cl, 0.55, 1e-12);
 }
 
@@ -128,7 +132,8 @@ TEST(Airfoil, SymmetricSectionGivenForPositiveAlphaIsMirrored) {
 TEST(Airfoil, BadFilesNameTheFileAndLine) {
   EXPECT_THROW(aero::load_airfoil(write_temp("none.dat", "nothing here\n")), core::InputError);
   EXPECT_THROW(aero::load_airfoil("/nonexistent/vawt/table.dat"), core::InputError);
-  const std::string bad = cactus_block(1e6, {{-180, 0, 1}, {5, 0.5, 0.01}, {2, 0.2, 0.01}, {180, 0, 1}});
+  const std::string bad =
+      cactus_block(1e6, {{-180, 0, 1}, {5, 0.5, 0.01}, {2, 0.2, 0.01}, {180, 0, 1}});
   try {
     aero::load_airfoil(write_temp("descending.dat", bad));
     FAIL();

@@ -32,7 +32,8 @@ Vector3d quadrature(const Vector3d& a, const Vector3d& b, double gamma, const Ve
 
 TEST(BiotSavart, StraightSegmentEqualsQuadrature) {
   const Vector3d a(0.2, -0.3, 0.1), b(1.1, 0.4, -0.5);
-  for (const Vector3d& p : {Vector3d(0.5, 1.0, 0.3), Vector3d(-1.0, 0.2, 2.0), Vector3d(0.6, 0.1, -0.1)}) {
+  for (const Vector3d& p :
+       {Vector3d(0.5, 1.0, 0.3), Vector3d(-1.0, 0.2, 2.0), Vector3d(0.6, 0.1, -0.1)}) {
     const Vector3d exact = quadrature(a, b, 2.5, p);
     const Vector3d u = aero::segment_velocity(a, b, 2.5, 0.0, p);
     EXPECT_LT((u - exact).norm(), 1e-11 * exact.norm()) << p.transpose();
@@ -43,7 +44,8 @@ TEST(BiotSavart, StraightSegmentEqualsQuadrature) {
 }
 
 TEST(BiotSavart, InfiniteLineLimit) {
-  // A segment of half-length L at distance d: u = Gamma/(2 pi d) L / sqrt(L^2 + d^2) -> Gamma/(2 pi d).
+  // A segment of half-length L at distance d: u = Gamma/(2 pi d) L / sqrt(L^2 + d^2) -> Gamma/(2 pi
+  // d).
   const double d = 0.7, gamma = 3.0;
   for (double L : {1.0, 10.0, 1e4}) {
     aero::FilamentSet f;
@@ -67,8 +69,8 @@ TEST(BiotSavart, PolygonalRingCentre) {
     aero::FilamentSet f;
     for (int k = 0; k < N; ++k) {
       const double t0 = 2 * core::pi * k / N, t1 = 2 * core::pi * (k + 1) / N;
-      f.add(Vector3d(R * std::cos(t0), R * std::sin(t0), 0), Vector3d(R * std::cos(t1), R * std::sin(t1), 0),
-            gamma, 0.0);
+      f.add(Vector3d(R * std::cos(t0), R * std::sin(t0), 0),
+            Vector3d(R * std::cos(t1), R * std::sin(t1), 0), gamma, 0.0);
     }
     const Vector3d u = f.velocity_at(Vector3d::Zero());
     EXPECT_REL_NEAR(u.z(), N * gamma * std::tan(core::pi / N) / (2 * core::pi * R), 1e-13,

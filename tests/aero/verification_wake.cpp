@@ -65,9 +65,11 @@ TEST(Wake, TranslatingWingMatchesPrandtlsLiftingLine) {
   p.fixed_reynolds = true;
   p.reynolds = 1e6;
   aero::VortexModel m(p, {0.0, U, 0.5 * chord / U});
-  for (int n = 0; n < 60; ++n) m.step();
+  for (int n = 0; n < 60; ++n)
+    m.step();
   double lift = 0.0;
-  for (const auto& e : m.loads()[0]) lift += e.cl * e.length;
+  for (const auto& e : m.loads()[0])
+    lift += e.cl * e.length;
   const double slope = lift / span / alpha;
   const double ll = lifting_line_slope(8.0, 2 * core::pi, 80);
   std::cout << "[ wing AR 8 ] lift slope " << slope << " /rad, lifting line " << ll
@@ -166,15 +168,15 @@ TEST(Vdart3, FixedReynoldsEquatorForcesLookLikeFig3_4) {
     const auto& r = revs[k];
     std::cout << "[ vdart3 rev " << k + 1 << " ] F+T max " << r.ft_max << " at " << r.ft_max_az
               << " deg, min " << r.ft_min << "; F+N " << r.fn_min << " .. " << r.fn_max << "\n";
-    EXPECT_GT(r.ft_max_az, 0.0);    // the peak is upwind (0 < theta < 180)
+    EXPECT_GT(r.ft_max_az, 0.0);  // the peak is upwind (0 < theta < 180)
     EXPECT_LT(r.ft_max_az, 180.0);
     if (k >= 1) {
       EXPECT_GE(r.ft_max, 2.0);
       EXPECT_LE(r.ft_max, 3.5);
     }
-    EXPECT_LT(r.ft_min, 0.0);       // dips slightly negative
+    EXPECT_LT(r.ft_min, 0.0);  // dips slightly negative
     EXPECT_GT(r.ft_min, -0.5);
-    EXPECT_GE(r.fn_min, -30.0);     // F+N within +-30
+    EXPECT_GE(r.fn_min, -30.0);  // F+N within +-30
     EXPECT_LE(r.fn_max, 30.0);
     EXPECT_LT(r.fn_upwind_mean * r.fn_downwind_mean, 0.0);  // changes sign between the halves
   }

@@ -7,12 +7,13 @@ rm -rf "$out"
 mkdir -p "$(dirname "$out")"
 (cd "$(dirname "$out")" && "$tool" "$cfg" --rigid --out "$(basename "$out")" --revs 2 \
    --steps-per-rev 12 --elements 6 --plot --quiet)
-for f in performance.csv elements.csv power_curve.csv summary.json; do
+for f in performance.csv elements.csv revolutions.csv power_curve.csv summary.json; do
   [ -s "$out/$f" ] || { echo "missing $f"; exit 1; }
 done
 head -1 "$out/performance.csv" | grep -qx 'tsr,time_s,azimuth_deg,torque_nm,power_w,cp' ||
   { echo "performance.csv header: $(head -1 "$out/performance.csv")"; exit 1; }
 head -1 "$out/power_curve.csv" | grep -qx 'tsr,wind_speed_mps,cp,cq' || { echo "power_curve header"; exit 1; }
+[ "$(wc -l <"$out/revolutions.csv")" -eq 3 ] || { echo "revolutions.csv: expected 2 revolutions"; exit 1; }
 if grep -qiE 'nan|inf' "$out/performance.csv" "$out/elements.csv"; then echo "non-finite output"; exit 1; fi
 python3 - "$out/summary.json" <<'PY'
 import json, sys, math

@@ -34,11 +34,13 @@ std::vector<double> parse_sweep(const std::string& text) {
     std::getline(ss, c, ':');
     const double lo = number(a), hi = number(b), step = number(c);
     if (hi < lo) throw InputError("--tsr-sweep", text, "A <= B in A:B:STEP");
-    for (int k = 0; lo + k * step <= hi * (1 + 1e-12); ++k) out.push_back(lo + k * step);
+    for (int k = 0; lo + k * step <= hi * (1 + 1e-12); ++k)
+      out.push_back(lo + k * step);
   } else {
     std::stringstream ss(text);
     std::string item;
-    while (std::getline(ss, item, ',')) out.push_back(number(item));
+    while (std::getline(ss, item, ','))
+      out.push_back(number(item));
   }
   if (out.empty() || out.size() > 200) {
     throw InputError("--tsr-sweep", text, "between 1 and 200 tip-speed ratios");
@@ -50,8 +52,9 @@ std::vector<double> parse_sweep(const std::string& text) {
 
 int main(int argc, char** argv) {
   using namespace vawt;
-  CLI::App app{"vawt-transient: free-vortex aerodynamics of a Darrieus rotor marched in time "
-               "(torque, power, CP, blade loads, wake)"};
+  CLI::App app{
+      "vawt-transient: free-vortex aerodynamics of a Darrieus rotor marched in time "
+      "(torque, power, CP, blade loads, wake)"};
   std::string config, out_dir, sweep, data_dir;
   bool rigid = false, plot = false, quiet = false;
   std::optional<double> tsr, wind, wind_mph;
@@ -75,7 +78,8 @@ int main(int argc, char** argv) {
   return cli::guarded("vawt-transient", [&] {
     if (!rigid) {
       throw core::InputError(
-          "vawt-transient: the aeroelastic (elastic-blade) run is not implemented yet; pass --rigid "
+          "vawt-transient: the aeroelastic (elastic-blade) run is not implemented yet; pass "
+          "--rigid "
           "for the rigid-rotor aerodynamics");
     }
     const int given = (tsr ? 1 : 0) + (wind ? 1 : 0) + (wind_mph ? 1 : 0) + (sweep.empty() ? 0 : 1);
@@ -99,7 +103,8 @@ int main(int argc, char** argv) {
       s.steps_per_rev = *spr;
     }
     if (elements) {
-      if (*elements < 1) throw core::InputError("--elements", std::to_string(*elements), "at least 1");
+      if (*elements < 1)
+        throw core::InputError("--elements", std::to_string(*elements), "at least 1");
       s.params.elements = *elements;
     }
     if (threads) {
@@ -116,10 +121,12 @@ int main(int argc, char** argv) {
     };
     if (!sweep.empty()) {
       check_rotating("--tsr-sweep");
-      for (double t : parse_sweep(sweep)) winds.push_back(app::wind_for_tsr(s, t));
+      for (double t : parse_sweep(sweep))
+        winds.push_back(app::wind_for_tsr(s, t));
     } else if (tsr) {
       check_rotating("--tsr");
-      if (!(*tsr > 0.0)) throw core::InputError("--tsr", core::format_number(*tsr), "a positive TSR");
+      if (!(*tsr > 0.0))
+        throw core::InputError("--tsr", core::format_number(*tsr), "a positive TSR");
       winds.push_back(app::wind_for_tsr(s, *tsr));
     } else if (wind || wind_mph) {
       const double u = wind ? *wind : core::mph_to_mps(*wind_mph);
@@ -139,15 +146,16 @@ int main(int argc, char** argv) {
     }
     // Validate the model once before any output exists (bad blades, time step, ...).
     {
-      aero::OperatingPoint op{s.omega, winds.front(),
-                              s.omega > 0.0 ? core::two_pi / (s.omega * s.steps_per_rev)
-                                            : s.time_step};
+      aero::OperatingPoint op{
+          s.omega, winds.front(),
+          s.omega > 0.0 ? core::two_pi / (s.omega * s.steps_per_rev) : s.time_step};
       aero::VortexModel probe(s.params, op);
       (void)probe;
     }
     io::Staging out(out_dir);
     std::vector<app::RigidRun> runs;
-    for (double u : winds) runs.push_back(app::run_rigid(s, u, &out));
+    for (double u : winds)
+      runs.push_back(app::run_rigid(s, u, &out));
     app::write_rigid_study(c, s, runs, out, plot, std::cerr);
     out.commit();
     if (!quiet) {
@@ -155,11 +163,11 @@ int main(int argc, char** argv) {
                 << " elements each, " << s.revs << " revolutions x " << s.steps_per_rev
                 << " steps\n";
       for (const auto& r : runs) {
-        std::printf("  TSR %6.3f  U %7.3f m/s  CP %7.4f  CQ %7.4f  torque %10.1f N m  (%.1f s, %.3g "
-                    "interactions/s, Re clamped %ld/%ld)\n",
-                    r.tsr, r.wind_speed, r.cp, r.cq, r.mean_torque, r.seconds,
-                    r.seconds > 0 ? r.interactions / r.seconds : 0.0, r.re_clamped_low,
-                    r.re_clamped_high);
+        std::printf(
+            "  TSR %6.3f  U %7.3f m/s  CP %7.4f  CQ %7.4f  torque %10.1f N m  (%.1f s, %.3g "
+            "interactions/s, Re clamped %ld/%ld)\n",
+            r.tsr, r.wind_speed, r.cp, r.cq, r.mean_torque, r.seconds,
+            r.seconds > 0 ? r.interactions / r.seconds : 0.0, r.re_clamped_low, r.re_clamped_high);
       }
       std::cout << "  results in " << out_dir << "\n";
     }
