@@ -65,14 +65,33 @@ double VortexModel::core_at(double age) const {
                        std::max(age, 0.0));
 }
 
+void VortexModel::set_deflections(std::vector<BladeDeflection> d) {
+  if (!d.empty()) {
+    const auto nn = s_node_.size();
+    const auto ne = nn - 1;
+    if (d.size() != blades_.size()) {
+      throw NumericalError("set_deflections: one deflection per blade expected");
+    }
+    for (const auto& b : d) {
+      if (b.node_dx.size() != nn || b.node_dv.size() != nn || b.mid_dx.size() != ne ||
+          b.mid_dv.size() != ne || b.chord.size() != ne) {
+        throw NumericalError("set_deflections: sizes do not match the blade's elements");
+      }
+    }
+  }
+  deflection_ = std::move(d);
+}
+
 void VortexModel::place_blades(double t) {
-  for (Blade& b : blades_) {
+  for (std::size_t bi = 0; bi < blades_.size(); ++bi) {
+    Blade& b = blades_[bi];
     const double theta = b.phase + op_.omega * t;
     const Eigen::Matrix3d R = core::R_in_rot(theta);
     b.node.resize(s_node_.size());
     for (std::size_t j = 0; j < s_node_.size(); ++j) {
       const geometry::PathPoint p = params_.path->at(s_node_[j]);
       b.node[j] = R * Eigen::Vector3d(p.r, 0.0, p.z);
+      if (!deflection_.empty()) b.node[j] += deflection_[bi].node_dx[j];
     }
   }
 }
@@ -207,14 +226,18 @@ void VortexModel::evaluate_loads() {
   const double u_inf = op_.wind_speed;
   // Element frames and kinematic velocities (independent of Gamma).
   std::vector<Eigen::Vector3d> en(nel), ec(nel), ekin(nel);
+  const bool elastic = !deflection_.empty();
   for (std::size_t b = 0; b < nb; ++b) {
     const Blade& bl = blades_[b];
     const double theta = bl.phase + op_.omega * t_;
-    const Eigen::Vector3d c0(std::cos(theta), 0.0, -std::sin(theta));  // toward the trailing edge
+    const Eigen::Vector3d c_rigid(std::cos(theta), 0.0, -std::sin(theta));  // toward the TE
     for (std::size_t e = 0; e < ne; ++e) {
       const Eigen::Vector3d& a = bl.node[e];
       const Eigen::Vector3d& bnode = bl.node[e + 1];
       const Eigen::Vector3d sv = (bnode - a).normalized();
+      // the deflected section's chord, made normal to the deflected element
+      Eigen::Vector3d c0 = elastic ? deflection_[b].chord[e] : c_rigid;
+      c0 = (c0 - c0.dot(sv) * sv).normalized();
       const Eigen::Vector3d n0 = sv.cross(c0);
       const Eigen::Vector3d c = std::cos(params_.pitch) * c0 + std::sin(params_.pitch) * n0;
       ec[b * ne + e] = c;
@@ -222,6 +245,9 @@ void VortexModel::evaluate_loads() {
       if (at_ends) {
         ekin[b * ne + e] = 0.5 * (free_stream(a) - omega_vec.cross(a) + free_stream(bnode) -
                                   omega_vec.cross(bnode));
+        if (elastic) {
+          ekin[b * ne + e] -= 0.5 * (deflection_[b].node_dv[e] + deflection_[b].node_dv[e + 1]);
+        }
       }
       ElementLoad& L = loads_[b][e];
       L.length = (bnode - a).norm();
@@ -232,8 +258,10 @@ void VortexModel::evaluate_loads() {
         // Kinematics of the blade section at mid-element on the blade path (radius r(s_mid));
         // the induced velocity is taken on the straight bound filament's midpoint, its sagitta
         // away (a point off the filament would pick up its own singular near field).
-        const Eigen::Vector3d m = core::R_in_rot(theta) * Eigen::Vector3d(pm.r, 0.0, pm.z);
+        Eigen::Vector3d m = core::R_in_rot(theta) * Eigen::Vector3d(pm.r, 0.0, pm.z);
+        if (elastic) m += deflection_[b].mid_dx[e];
         ekin[b * ne + e] = free_stream(m) - omega_vec.cross(m);
+        if (elastic) ekin[b * ne + e] -= deflection_[b].mid_dv[e];
       }
     }
   }

@@ -102,6 +102,16 @@ struct ElementLoad {
   Eigen::Vector3d u_induced = Eigen::Vector3d::Zero();  ///< wake-induced velocity, inertial [m/s]
 };
 
+/// Elastic motion of one blade's aerodynamic points about their rigid positions (inertial frame),
+/// given by the structure for the next step (aeroelastic coupling, SPEC.md §4).
+struct BladeDeflection {
+  std::vector<Eigen::Vector3d> node_dx;  ///< AC displacement at the NE + 1 nodes [m]
+  std::vector<Eigen::Vector3d> node_dv;  ///< its rate seen in the rotating frame [m/s]
+  std::vector<Eigen::Vector3d> mid_dx;   ///< at the NE element midpoints (on the path) [m]
+  std::vector<Eigen::Vector3d> mid_dv;   ///< [m/s]
+  std::vector<Eigen::Vector3d> chord;    ///< per element, unit vector toward the trailing edge
+};
+
 class VortexModel {
  public:
   /// Validates the parameters (core::InputError naming the key) and sets up the blades.
@@ -109,6 +119,11 @@ class VortexModel {
 
   /// Computes the loads at the current time and advances the wake one step.
   void step();
+  /// Deflections applied from the next step on (one per blade); empty: rigid blades. A point's
+  /// velocity is then Omega j x X + dv, X the deflected position.
+  void set_deflections(std::vector<BladeDeflection> d);
+  /// Arc lengths of the NE + 1 aerodynamic nodes along the blade path [m].
+  const std::vector<double>& node_arc_lengths() const { return s_node_; }
 
   double time() const { return t_; }                 ///< time of the last loads [s]
   double azimuth() const { return op_.omega * t_; }  ///< rotor azimuth of the last loads [rad]
@@ -163,6 +178,7 @@ class VortexModel {
   std::vector<double> s_node_;  ///< arc length of the NE + 1 nodes [m]
   std::vector<Blade> blades_;
   FilamentSet far_, near_;
+  std::vector<BladeDeflection> deflection_;  ///< empty: rigid
   std::vector<std::vector<ElementLoad>> loads_;
   double t_ = 0.0;
   int steps_ = 0;
