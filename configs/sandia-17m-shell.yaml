@@ -29,3 +29,16 @@ modal:
   rpm_min: 0
   rpm_max: 120
   rpm_step: 1
+# Aerodynamics and the aeroelastic transient, as for sandia-17m.yaml:
+#   vawt-transient configs/sandia-17m-shell.yaml --out out/sandia-17m-shell-ae --plot
+aero:
+  airfoil: ../../shared/data/airfoils/cactus/NACA_0015.dat
+  elements: 23
+wind:
+  tsr: 4.36
+transient:
+  revs: 10
+  steps_per_rev: 40
+  stations_s_over_length: [0.5]
+  wake_snapshots_deg: [1890]
+  stress_azimuths_deg: [3240, 3330]

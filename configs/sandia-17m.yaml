@@ -48,11 +48,13 @@ modal:
   rpm_max: 120
   rpm_step: 1
   resonance_margin_percent: 10
-# Aerodynamics (vawt-transient --rigid): free-vortex model, thesis ch. 3-4: 23 elements per blade,
-# 40 steps per revolution, 10 revolutions, NACA 0015 tables at variable Reynolds number.
-#   Run:    vawt-transient configs/sandia-17m.yaml --rigid --out out/sandia-17m-aero --plot
-#   Power curve: add --tsr-sweep 2:10:1 (each point a full run; --steps-per-rev 20 --revs 6 for a
-#   quick look).
+# Aerodynamics and the aeroelastic transient (thesis ch. 3-4): free-vortex model with 23 elements
+# per blade, 40 steps per revolution, 10 revolutions, NACA 0015 tables at variable Reynolds number;
+# the structure above marched with 10 Newmark substeps per step, 5 % damping at the 10th mode.
+#   Elastic: vawt-transient configs/sandia-17m.yaml --out out/sandia-17m-ae --plot
+#   Fig. 4.11: add --wind-speed-sweep-mph 10:60:10 (each point a full run)
+#   Rigid:   vawt-transient configs/sandia-17m.yaml --rigid --out out/sandia-17m-aero --plot
+#   Power curve: --rigid --tsr-sweep 2:10:1 (--steps-per-rev 20 --revs 6 for a quick look).
 aero:
   airfoil: ../../shared/data/airfoils/cactus/NACA_0015.dat
   elements: 23
@@ -63,3 +65,4 @@ transient:
   steps_per_rev: 40
   stations_s_over_length: [0.5]
   wake_snapshots_deg: [1890]
+  stress_azimuths_deg: [3240, 3330]

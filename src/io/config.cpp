@@ -455,7 +455,8 @@ TransientConfig read_transient(const std::optional<Node>& t) {
   TransientConfig out;
   if (!t) return out;
   t->expect_keys({"revs", "steps_per_rev", "time_step_s", "duration_s", "stations_s_over_length",
-                  "wake_snapshots_deg"});
+                  "wake_snapshots_deg", "substeps", "damping_ratio", "damping_mode",
+                  "stress_azimuths_deg", "transient_revs", "initial_state"});
   out.revs = t->integer_or("revs", out.revs, "an integer number of revolutions (>= 1)");
   out.steps_per_rev = t->integer_or("steps_per_rev", out.steps_per_rev,
                                     "an integer number of steps per revolution (>= 1)");
@@ -477,6 +478,26 @@ TransientConfig read_transient(const std::optional<Node>& t) {
     for (const Node& n : sn->elements())
       out.snapshots_deg.push_back(n.as_number("an azimuth in degrees"));
   }
+  out.substeps = t->integer_or("substeps", out.substeps, "structural steps per aerodynamic step");
+  if (out.substeps < 1) {
+    throw InputError(t->path() + ".substeps", std::to_string(out.substeps), "at least 1");
+  }
+  out.damping_ratio = t->non_negative_or("damping_ratio", out.damping_ratio, "a ratio >= 0");
+  out.damping_mode = t->integer_or("damping_mode", out.damping_mode, "a mode number >= 1");
+  if (out.damping_mode < 1) {
+    throw InputError(t->path() + ".damping_mode", std::to_string(out.damping_mode), "at least 1");
+  }
+  if (auto sa = t->optional_child("stress_azimuths_deg")) {
+    for (const Node& n : sa->elements()) {
+      out.stress_azimuths_deg.push_back(n.as_number("an azimuth in degrees"));
+    }
+  }
+  out.transient_revs = t->integer_or("transient_revs", out.transient_revs, "revolutions >= 0");
+  if (out.transient_revs < 0) {
+    throw InputError(t->path() + ".transient_revs", std::to_string(out.transient_revs),
+                     "0 or more revolutions");
+  }
+  out.start_static = t->choice_or("initial_state", "static", {"static", "zero"}) == "static";
   t->finish();
   return out;
 }

@@ -46,6 +46,13 @@ struct TransientConfig {
   double duration_s = 0.0;               ///< run time for a rotor at rest [s]
   std::vector<double> stations = {0.5};  ///< s/l of the stations written to elements.csv [-]
   std::vector<double> snapshots_deg;     ///< azimuths (cumulative) of wake snapshots [deg]
+  // aeroelastic run only
+  int substeps = 10;                        ///< structural steps per aerodynamic step [-]
+  double damping_ratio = 0.05;              ///< stiffness-proportional damping ratio [-]
+  int damping_mode = 10;                    ///< ... reached at this mode's frequency [-]
+  std::vector<double> stress_azimuths_deg;  ///< cumulative azimuths of stress_along_blade.csv [deg]
+  int transient_revs = 3;                   ///< start-up revolutions left out of statistics [-]
+  bool start_static = true;  ///< start from the static centrifugal solution (false: from zero)
 };
 
 struct Case {

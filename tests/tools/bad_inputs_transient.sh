@@ -8,11 +8,17 @@ mkdir -p "$work"
 fail=0
 cfgdir=$(dirname "$good")
 
-check() {  # check NAME EXPECTED_FRAGMENT -- ARGS...
+check() {  # check NAME EXPECTED_FRAGMENT -- ARGS...  (a rigid run)
+  run_check "$@" --rigid
+}
+check_elastic() {  # check_elastic NAME EXPECTED_FRAGMENT -- ARGS...  (the aeroelastic run)
+  run_check "$@"
+}
+run_check() {
   local name=$1 frag=$2
   shift 3
   local out="$work/out-$name"
-  "$tool" "$@" --rigid --out "$out" --quiet >"$work/$name.stdout" 2>"$work/$name.stderr"
+  "$tool" "$@" --out "$out" --quiet >"$work/$name.stdout" 2>"$work/$name.stderr"
   local rc=$?
   local lines
   lines=$(wc -l <"$work/$name.stderr")
@@ -73,4 +79,38 @@ check zero_steps steps_per_rev -- "$cfgdir/.bad-zero_steps.yaml"
 check zero_steps_flag --steps-per-rev -- "$good" --steps-per-rev 0
 check bad_sweep --tsr-sweep -- "$good" --tsr-sweep 5:3:1
 check two_speeds "at most one" -- "$good" --tsr 4 --wind-speed 10
+
+# the aeroelastic run
+sed -e '/^section:/,/^[a-z]/{/^section:/d;/^  /d}' -e 's|^aero:|aero:\n  chord_m: 0.61|' "$good" \
+  >"$cfgdir/.bad-no_section.yaml"
+check_elastic no_section "or pass --rigid" -- "$cfgdir/.bad-no_section.yaml"
+check_elastic zero_substeps --substeps -- "$good" --substeps 0
+check substeps_rigid --substeps -- "$good" --substeps 4
+check_elastic bad_wind_sweep --wind-speed-sweep-mph -- "$good" --wind-speed-sweep-mph 60:10:10
+check_elastic sweep_and_tsr "at most one" -- "$good" --tsr 4 --wind-speed-sweep 5,10
+mk negative_damping 's|^transient:|transient:\n  damping_ratio: -0.1|'
+check_elastic negative_damping transient.damping_ratio -- "$cfgdir/.bad-negative_damping.yaml"
+mk bad_start 's|^transient:|transient:\n  initial_state: moving|'
+check_elastic bad_start transient.initial_state -- "$cfgdir/.bad-bad_start.yaml"
+mk damping_mode 's|^transient:|transient:\n  damping_mode: 0|'
+check_elastic damping_mode transient.damping_mode -- "$cfgdir/.bad-damping_mode.yaml"
+
+# SIGINT: the run stops, exits 130 and keeps what it computed, marked partial
+out="$work/out-sigint"
+"$tool" "$good" --out "$out" --revs 50 --steps-per-rev 20 --elements 6 --quiet &
+pid=$!
+sleep 4
+kill -INT $pid
+wait $pid
+rc=$?
+if [ $rc -ne 130 ]; then
+  echo "FAIL sigint: exit status $rc, expected 130"; fail=1
+elif ! python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert s['partial'] is True, s" \
+    "$out/summary.json"; then
+  echo "FAIL sigint: summary.json not marked partial"; fail=1
+elif [ "$(wc -l <"$out/history.csv")" -lt 3 ]; then
+  echo "FAIL sigint: history.csv lost the computed steps"; fail=1
+else
+  echo "ok   sigint: exit 130, $(($(wc -l <"$out/history.csv") - 1)) steps kept, partial"
+fi
 exit $fail

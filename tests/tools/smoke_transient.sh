@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Smoke test: vawt-transient --rigid runs a shipped config (short run), writes every output with
-# the documented columns and finite numbers, and a TSR sweep writes the power curve.
+# Smoke test: vawt-transient runs a shipped config (short runs): --rigid writes every output with
+# the documented columns and finite numbers and a TSR sweep writes the power curve; on a config
+# with a section, the aeroelastic run (the default) writes its outputs and a wind-speed sweep its
+# vibratory-stress table.
 set -euo pipefail
 tool=$1 cfg=$2 out=$3
 rm -rf "$out"
@@ -28,3 +30,39 @@ fi
 rm -rf "$out-sweep"
 "$tool" "$cfg" --rigid --out "$out-sweep" --revs 1 --steps-per-rev 8 --elements 4 --tsr-sweep 3,5 --quiet
 [ "$(wc -l <"$out-sweep/power_curve.csv")" -eq 3 ] || { echo "sweep: power_curve.csv rows"; exit 1; }
+
+grep -q '^section:' "$cfg" || exit 0
+# aeroelastic
+ae="$out-elastic"
+rm -rf "$ae"
+"$tool" "$cfg" --out "$ae" --revs 2 --steps-per-rev 12 --elements 6 --substeps 4 --plot --quiet
+for f in history.csv revolutions.csv stress_along_blade.csv spectra.csv summary.json; do
+  [ -s "$ae/$f" ] || { echo "aeroelastic: missing $f"; exit 1; }
+done
+head -1 "$ae/history.csv" | grep -q '^tsr,time_s,azimuth_deg,torque_nm,cp,b1_eq_u_m,' ||
+  { echo "history.csv header: $(head -1 "$ae/history.csv")"; exit 1; }
+[ "$(wc -l <"$ae/history.csv")" -eq 25 ] || { echo "history.csv: expected 24 steps"; exit 1; }
+[ "$(wc -l <"$ae/stress_along_blade.csv")" -gt 2 ] || { echo "stress_along_blade.csv empty"; exit 1; }
+if grep -qiE 'nan|inf' "$ae/history.csv" "$ae/stress_along_blade.csv"; then
+  echo "aeroelastic: non-finite output"; exit 1
+fi
+python3 - "$ae/summary.json" <<'PY'
+import json, sys, math
+s = json.load(open(sys.argv[1]))
+for k in ("root_te_vibratory_stress_mpa", "equator_u_mean_m", "root_axial_force_mean_n"):
+    assert math.isfinite(s[k]), (k, s[k])
+assert s["partial"] is False and s["mode"] == "aeroelastic", s
+print("ok: aeroelastic", s["case"], "u", round(s["equator_u_mean_m"], 4), "m, tau",
+      round(s["root_axial_force_mean_n"]), "N")
+PY
+if command -v gnuplot >/dev/null; then
+  for f in displacement.png root_stress.png spectra.png; do
+    [ -s "$ae/$f" ] || { echo "aeroelastic: $f missing"; exit 1; }
+  done
+fi
+# a two-point wind-speed sweep in mph
+rm -rf "$ae-sweep"
+"$tool" "$cfg" --out "$ae-sweep" --revs 1 --steps-per-rev 8 --elements 4 --substeps 2 \
+  --wind-speed-sweep-mph 20,30 --quiet
+[ "$(wc -l <"$ae-sweep/vibratory_stress.csv")" -eq 3 ] || { echo "sweep: vibratory_stress.csv rows"; exit 1; }
+head -1 "$ae-sweep/vibratory_stress.csv" | grep -q 'wind_speed_mph' || { echo "sweep header"; exit 1; }

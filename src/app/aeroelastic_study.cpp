@@ -1,0 +1,566 @@
+#include "app/aeroelastic_study.hpp"
+
+#include <fftw3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+
+#include "app/progress.hpp"
+#include "core/error.hpp"
+#include "core/frames.hpp"
+#include "core/units.hpp"
+
+namespace vawt::app {
+
+using core::format_number;
+using core::InputError;
+
+AeroelasticSettings aeroelastic_settings(const io::Case& c) {
+  if (!c.has_section) {
+    throw InputError(c.config_path + ": section", "",
+                     "the blade's section for the aeroelastic run (or pass --rigid)");
+  }
+  AeroelasticSettings s;
+  s.run = rigid_settings(c);
+  s.coupling.substeps = c.transient.substeps;
+  s.coupling.damping_ratio = c.transient.damping_ratio;
+  s.coupling.damping_mode = c.transient.damping_mode;
+  s.stress_azimuths_deg = c.transient.stress_azimuths_deg;
+  s.transient_revs = c.transient.transient_revs;
+  s.coupling.initial =
+      c.transient.start_static ? coupling::InitialState::kStatic : coupling::InitialState::kZero;
+  return s;
+}
+
+std::vector<std::pair<double, double>> amplitude_spectrum(const std::vector<double>& x, double dt) {
+  const int n = static_cast<int>(x.size());
+  std::vector<std::pair<double, double>> out;
+  if (n < 2) return out;
+  std::vector<double> in(x);
+  std::vector<fftw_complex> X(static_cast<std::size_t>(n / 2 + 1));
+  fftw_plan plan = fftw_plan_dft_r2c_1d(n, in.data(), X.data(), FFTW_ESTIMATE);
+  fftw_execute(plan);
+  fftw_destroy_plan(plan);
+  for (int k = 0; k <= n / 2; ++k) {
+    const double mag =
+        std::hypot(X[static_cast<std::size_t>(k)][0], X[static_cast<std::size_t>(k)][1]);
+    const bool edge = k == 0 || (n % 2 == 0 && k == n / 2);
+    out.emplace_back(k / (n * dt), (edge ? 1.0 : 2.0) * mag / n);
+  }
+  return out;
+}
+
+namespace {
+
+double strain_at(const section::SectionProperties& p, double tau, double m1, double m2, double x,
+                 double y) {
+  return tau / p.EA - m1 * x / p.EI_edge + m2 * y / p.EI_flat;
+}
+
+}  // namespace
+
+AeroelasticRun run_aeroelastic(const beam::BeamModel& model, const AeroelasticSettings& s,
+                               double wind_speed, io::Staging* out, const std::atomic<bool>* stop) {
+  const RigidSettings& rs = s.run;
+  if (!(rs.omega > 0.0)) {
+    throw InputError("rotor.rotor_speed_rpm", "0", "a rotating rotor for the aeroelastic run");
+  }
+  aero::OperatingPoint op{rs.omega, wind_speed, core::two_pi / (rs.omega * rs.steps_per_rev)};
+  const auto t0 = std::chrono::steady_clock::now();
+  coupling::AeroelasticSimulation sim(model, rs.params, op, s.coupling);
+  AeroelasticRun run;
+  run.wind_speed = wind_speed;
+  const double R = rs.params.path->max_radius();
+  run.tsr = R * rs.omega / wind_speed;
+  run.beta = sim.damping_beta();
+  run.omega_ref = sim.reference_frequency();
+  const long steps = static_cast<long>(rs.revs) * rs.steps_per_rev;
+  const double L = model.length();
+  const int n = model.elements();
+  const section::SectionProperties root = model.section_at(L);
+  std::vector<section::SectionProperties> st_props;
+  for (double st : rs.stations)
+    st_props.push_back(model.section_at(st * L));
+  std::vector<double> snaps = rs.snapshots_deg, profiles = s.stress_azimuths_deg;
+  std::sort(snaps.begin(), snaps.end());
+  std::sort(profiles.begin(), profiles.end());
+  std::size_t next_snap = 0, next_profile = 0;
+  const double half_step_deg = 0.5 * core::rad_to_deg(rs.omega * op.dt);
+  const double q_area = 0.5 * rs.params.air_density * rs.params.path->swept_area();
+  std::ostringstream label;
+  label << "vawt-transient aeroelastic (TSR " << run.tsr << ")";
+  Progress progress(label.str(), steps, rs.progress, 2.0);
+  // Internal forces and stresses along every blade at the current state.
+  auto take_profiles = [&](double azimuth_deg) {
+    for (int b = 0; b < rs.params.blades; ++b) {
+      StressProfile sp;
+      sp.azimuth_deg = azimuth_deg;
+      sp.blade = b + 1;
+      for (int i = 0; i <= n; ++i) {
+        const double sv = model.s_node[static_cast<std::size_t>(i)];
+        const coupling::Vec6 f = sim.node_forces(b, i);
+        const auto p = model.section_at(sv);
+        sp.s.push_back(sv);
+        sp.tau.push_back(f(beam::kTau));
+        sp.m1.push_back(f(beam::kM1));
+        sp.m2.push_back(f(beam::kM2));
+        sp.stress_ea.push_back(p.youngs_modulus *
+                               strain_at(p, f(beam::kTau), f(beam::kM1), f(beam::kM2), 0.0, 0.0));
+        sp.stress_te.push_back(p.youngs_modulus * strain_at(p, f(beam::kTau), f(beam::kM1),
+                                                            f(beam::kM2), p.x_te, 0.0));
+      }
+      run.profiles.push_back(std::move(sp));
+    }
+  };
+  for (long k = 0; k < steps; ++k) {
+    if (stop && stop->load()) {
+      run.partial = true;
+      break;
+    }
+    sim.step();
+    AeroelasticRecord rec;
+    rec.time = sim.time();
+    rec.azimuth_deg = core::rad_to_deg(sim.azimuth());
+    rec.torque = sim.aero().torque();
+    rec.cp = rs.omega * rec.torque / (q_area * std::pow(wind_speed, 3));
+    for (int b = 0; b < rs.params.blades; ++b) {
+      BladeRecord br;
+      // state after the substeps belongs to t + dt; the loads to t: report both at t + dt's
+      // structure, as the thesis does (loads held over the interval)
+      br.equator = sim.section(b, 0.5 * L).y;
+      const coupling::Vec6 f = sim.node_forces(b, n);
+      br.root_m1 = f(beam::kM1);
+      br.root_m2 = f(beam::kM2);
+      br.root_tau = f(beam::kTau);
+      br.root_strain_ea = strain_at(root, br.root_tau, br.root_m1, br.root_m2, 0.0, 0.0);
+      br.root_strain_te = strain_at(root, br.root_tau, br.root_m1, br.root_m2, root.x_te, 0.0);
+      br.root_stress_ea = root.youngs_modulus * br.root_strain_ea;
+      br.root_stress_te = root.youngs_modulus * br.root_strain_te;
+      for (std::size_t i = 0; i < rs.stations.size(); ++i) {
+        const coupling::Vec6 fs = sim.section(b, rs.stations[i] * L).f;
+        const auto& p = st_props[i];
+        br.station_stress_ea.push_back(p.youngs_modulus * strain_at(p, fs(beam::kTau),
+                                                                    fs(beam::kM1), fs(beam::kM2),
+                                                                    0.0, 0.0));
+        br.station_stress_te.push_back(p.youngs_modulus * strain_at(p, fs(beam::kTau),
+                                                                    fs(beam::kM1), fs(beam::kM2),
+                                                                    p.x_te, 0.0));
+      }
+      rec.blades.push_back(std::move(br));
+    }
+    while (next_profile < profiles.size() &&
+           rec.azimuth_deg + half_step_deg >= profiles[next_profile]) {
+      take_profiles(profiles[next_profile]);
+      ++next_profile;
+    }
+    while (out && next_snap < snaps.size() && rec.azimuth_deg + half_step_deg >= snaps[next_snap]) {
+      std::ostringstream tag;
+      tag << std::lround(snaps[next_snap]) << "deg_tsr" << run.tsr;
+      const std::string wake = "wake_" + tag.str() + ".vtp";
+      sim.aero().write_vtp(out->file(wake));
+      // deformed blades: elastic axis with its displacement and stresses
+      const std::string blades = "blades_" + tag.str() + ".vtp";
+      std::ofstream os(out->file(blades));
+      const int nb = rs.params.blades;
+      os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\">\n<PolyData>\n"
+         << "<Piece NumberOfPoints=\"" << nb * (n + 1) << "\" NumberOfLines=\"" << nb << "\">\n"
+         << "<PointData>\n";
+      std::ostringstream pts, disp, sea, ste;
+      for (int b = 0; b < nb; ++b) {
+        const double theta = core::two_pi * b / nb + rs.omega * sim.structure_time();
+        const Eigen::Matrix3d Rr = core::R_in_rot(theta);
+        for (int i = 0; i <= n; ++i) {
+          const auto& pp = model.node_point[static_cast<std::size_t>(i)];
+          const coupling::SectionResult sr =
+              sim.section(b, model.s_node[static_cast<std::size_t>(i)]);
+          const Eigen::Vector3d d =
+              Rr * core::R_rot_sec(pp.phi) * Eigen::Vector3d(sr.y(0), sr.y(2), sr.y(4));
+          const Eigen::Vector3d x = Rr * Eigen::Vector3d(pp.r, 0.0, pp.z) + d;
+          const auto p = model.section_at(model.s_node[static_cast<std::size_t>(i)]);
+          pts << x.x() << ' ' << x.y() << ' ' << x.z() << '\n';
+          disp << d.x() << ' ' << d.y() << ' ' << d.z() << '\n';
+          sea << p.youngs_modulus *
+                     strain_at(p, sr.f(beam::kTau), sr.f(beam::kM1), sr.f(beam::kM2), 0, 0)
+              << ' ';
+          ste << p.youngs_modulus *
+                     strain_at(p, sr.f(beam::kTau), sr.f(beam::kM1), sr.f(beam::kM2), p.x_te, 0)
+              << ' ';
+        }
+      }
+      os << "<DataArray type=\"Float64\" Name=\"displacement_m\" NumberOfComponents=\"3\" "
+            "format=\"ascii\">\n"
+         << disp.str()
+         << "</DataArray>\n<DataArray type=\"Float64\" Name=\"stress_ea_pa\" "
+            "format=\"ascii\">\n"
+         << sea.str()
+         << "\n</DataArray>\n<DataArray type=\"Float64\" Name=\"stress_te_pa\" "
+            "format=\"ascii\">\n"
+         << ste.str()
+         << "\n</DataArray>\n</PointData>\n<Points><DataArray type=\"Float64\" "
+            "NumberOfComponents=\"3\" format=\"ascii\">\n"
+         << pts.str()
+         << "</DataArray></Points>\n<Lines><DataArray type=\"Int64\" "
+            "Name=\"connectivity\" format=\"ascii\">\n";
+      for (int i = 0; i < nb * (n + 1); ++i)
+        os << i << ' ';
+      os << "\n</DataArray><DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+      for (int b = 1; b <= nb; ++b)
+        os << b * (n + 1) << ' ';
+      os << "\n</DataArray></Lines>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+      run.snapshots.push_back(wake);
+      run.snapshots.push_back(blades);
+      ++next_snap;
+    }
+    run.records.push_back(std::move(rec));
+    progress.update(k + 1);
+  }
+  progress.finish();
+  // none asked for (or none reached): the last state
+  if (run.profiles.empty() && !run.records.empty()) take_profiles(run.records.back().azimuth_deg);
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  run.interactions = sim.aero().interactions();
+
+  // Per-revolution statistics (blade 1).
+  const auto spr = static_cast<std::size_t>(rs.steps_per_rev);
+  for (std::size_t k0 = 0; k0 + spr <= run.records.size(); k0 += spr) {
+    RevolutionStats r;
+    r.revolution = static_cast<int>(k0 / spr) + 1;
+    double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300, smin = 1e300, smax = -1e300;
+    for (std::size_t i = k0; i < k0 + spr; ++i) {
+      const auto& rec = run.records[i];
+      const auto& b = rec.blades.front();
+      r.torque_mean += rec.torque / static_cast<double>(spr);
+      r.eq_u_mean += b.equator(beam::kU) / static_cast<double>(spr);
+      r.eq_v_mean += b.equator(beam::kV) / static_cast<double>(spr);
+      r.root_tau_mean += b.root_tau / static_cast<double>(spr);
+      umin = std::min(umin, b.equator(beam::kU));
+      umax = std::max(umax, b.equator(beam::kU));
+      vmin = std::min(vmin, b.equator(beam::kV));
+      vmax = std::max(vmax, b.equator(beam::kV));
+      smin = std::min(smin, b.root_stress_te);
+      smax = std::max(smax, b.root_stress_te);
+    }
+    r.eq_u_range = umax - umin;
+    r.eq_v_range = vmax - vmin;
+    r.root_te_vibratory = 0.5 * (smax - smin);
+    r.cp = rs.omega * r.torque_mean / (q_area * std::pow(wind_speed, 3));
+    run.revolutions.push_back(r);
+  }
+  if (!run.revolutions.empty()) {
+    // The first revolution from which every later one satisfies `close` against the last one,
+    // returned as the number of revolutions before it (-1: never).
+    const RevolutionStats& last = run.revolutions.back();
+    auto settled_after = [&](auto close) {
+      for (const auto& r : run.revolutions) {
+        bool all = true;
+        for (const auto& q : run.revolutions) {
+          if (q.revolution >= r.revolution) all = all && close(q);
+        }
+        if (all) return r.revolution - 1;
+      }
+      return -1;
+    };
+    // Mean (quasi-static) response: plunge within 3 %, root force within 2 %, chordwise mean
+    // within 10 % of the chordwise range.
+    run.settled_after_revs = settled_after([&](const RevolutionStats& q) {
+      return std::abs(q.eq_u_mean - last.eq_u_mean) <= 0.03 * std::abs(last.eq_u_mean) &&
+             std::abs(q.root_tau_mean - last.root_tau_mean) <=
+                 0.02 * std::abs(last.root_tau_mean) &&
+             std::abs(q.eq_v_mean - last.eq_v_mean) <= 0.1 * last.eq_v_range;
+    });
+    // Vibration amplitudes (peak to peak of u and v) within 15 %.
+    run.amplitudes_settled_after_revs = settled_after([&](const RevolutionStats& q) {
+      return std::abs(q.eq_u_range - last.eq_u_range) <= 0.15 * last.eq_u_range &&
+             std::abs(q.eq_v_range - last.eq_v_range) <= 0.15 * last.eq_v_range;
+    });
+    const int skip = std::min(s.transient_revs, static_cast<int>(run.revolutions.size()) - 1);
+    int count = 0;
+    for (const auto& r : run.revolutions) {
+      if (r.revolution <= skip) continue;
+      run.cp += r.cp;
+      run.root_te_vibratory += r.root_te_vibratory;
+      run.equator_u_mean += r.eq_u_mean;
+      run.root_tau_mean += r.root_tau_mean;
+      ++count;
+    }
+    if (count > 0) {
+      run.cp /= count;
+      run.root_te_vibratory /= count;
+      run.equator_u_mean /= count;
+      run.root_tau_mean /= count;
+    }
+    run.root_stress_ea_mean = root.youngs_modulus * run.root_tau_mean / root.EA;
+  }
+  return run;
+}
+
+namespace {
+
+void plot_history(const io::Case& c, const AeroelasticRun& run, const std::string& script) {
+  std::ofstream gp(script);
+  gp << "set terminal pngcairo size 1000,900 font ',10'\nset output 'displacement.png'\n"
+     << "set multiplot layout 2,1 title 'Equator of blade 1: " << c.name << " (TSR " << run.tsr
+     << ")'\nset grid\nset xlabel 'rotor azimuth [deg]'\nset ylabel 'displacement [mm]'\n"
+     << "plot '-' w l lw 2 title 'plunge u', '-' w l lw 2 title 'chordwise v', '-' w l lw 2 title "
+        "'spanwise w'\n";
+  for (int comp : {beam::kU, beam::kV, beam::kW}) {
+    for (const auto& r : run.records)
+      gp << r.azimuth_deg << ' ' << 1e3 * r.blades[0].equator(comp) << '\n';
+    gp << "e\n";
+  }
+  gp << "set ylabel 'rotation [deg]'\nplot '-' w l lw 2 title 'pitch alpha', '-' w l lw 2 title "
+        "'chi1', '-' w l lw 2 title 'chi2'\n";
+  for (int comp : {beam::kAlpha, beam::kChi1, beam::kChi2}) {
+    for (const auto& r : run.records) {
+      gp << r.azimuth_deg << ' ' << core::rad_to_deg(r.blades[0].equator(comp)) << '\n';
+    }
+    gp << "e\n";
+  }
+  gp << "unset multiplot\n";
+  std::ofstream gs(script.substr(0, script.size() - 3) + "_stress.gp");
+  gs << "set terminal pngcairo size 1000,600 font ',11'\nset output 'root_stress.png'\n"
+     << "set title 'Axial stress at the root of blade 1: " << c.name << "'\nset grid\n"
+     << "set xlabel 'rotor azimuth [deg]'\nset ylabel 'stress [MPa]'\n"
+     << "plot '-' w l lw 2 title 'elastic axis', '-' w l lw 2 title 'trailing edge'\n";
+  for (int k = 0; k < 2; ++k) {
+    for (const auto& r : run.records) {
+      gs << r.azimuth_deg << ' '
+         << 1e-6 * (k == 0 ? r.blades[0].root_stress_ea : r.blades[0].root_stress_te) << '\n';
+    }
+    gs << "e\n";
+  }
+}
+
+}  // namespace
+
+void write_aeroelastic_study(const io::Case& c, const beam::BeamModel& model,
+                             const AeroelasticSettings& s, const std::vector<AeroelasticRun>& runs,
+                             io::Staging& out, bool plot, std::ostream& log) {
+  const RigidSettings& rs = s.run;
+  const int nb = rs.params.blades;
+  {
+    std::vector<std::string> h = {"tsr", "time_s", "azimuth_deg", "torque_nm", "cp"};
+    for (int b = 1; b <= nb; ++b) {
+      const std::string p = "b" + std::to_string(b) + "_";
+      for (const char* q :
+           {"eq_u_m", "eq_chi1_rad", "eq_v_m", "eq_chi2_rad", "eq_w_m", "eq_alpha_rad",
+            "root_m1_nm", "root_m2_nm", "root_tau_n", "root_strain_ea_ustrain",
+            "root_strain_te_ustrain", "root_stress_ea_pa", "root_stress_te_pa"}) {
+        h.push_back(p + q);
+      }
+      for (double st : rs.stations) {
+        std::ostringstream tag;
+        tag << p << "s" << st << "_";
+        h.push_back(tag.str() + "stress_ea_pa");
+        h.push_back(tag.str() + "stress_te_pa");
+      }
+    }
+    io::CsvWriter csv(out.file("history.csv"), h);
+    for (const auto& run : runs) {
+      for (const auto& r : run.records) {
+        std::vector<std::string> cells;
+        auto num = [&](double v) {
+          std::ostringstream os;
+          os.precision(10);
+          os << v;
+          cells.push_back(os.str());
+        };
+        num(run.tsr);
+        num(r.time);
+        num(r.azimuth_deg);
+        num(r.torque);
+        num(r.cp);
+        for (const auto& b : r.blades) {
+          for (int k = 0; k < 6; ++k)
+            num(b.equator(k));
+          num(b.root_m1);
+          num(b.root_m2);
+          num(b.root_tau);
+          num(1e6 * b.root_strain_ea);
+          num(1e6 * b.root_strain_te);
+          num(b.root_stress_ea);
+          num(b.root_stress_te);
+          for (std::size_t i = 0; i < b.station_stress_ea.size(); ++i) {
+            num(b.station_stress_ea[i]);
+            num(b.station_stress_te[i]);
+          }
+        }
+        csv.cells(cells);
+      }
+    }
+    csv.close();
+  }
+  {
+    io::CsvWriter csv(
+        out.file("revolutions.csv"),
+        {"tsr", "revolution", "cp", "torque_mean_nm", "eq_u_mean_m", "eq_u_range_m", "eq_v_mean_m",
+         "eq_v_range_m", "root_tau_mean_n", "root_te_vibratory_stress_pa"});
+    for (const auto& run : runs) {
+      for (const auto& r : run.revolutions) {
+        csv.row(run.tsr, r.revolution, r.cp, r.torque_mean, r.eq_u_mean, r.eq_u_range, r.eq_v_mean,
+                r.eq_v_range, r.root_tau_mean, r.root_te_vibratory);
+      }
+    }
+    csv.close();
+  }
+  {
+    io::CsvWriter csv(out.file("stress_along_blade.csv"),
+                      {"tsr", "azimuth_deg", "blade", "s_m", "s_over_length", "tau_n", "m1_nm",
+                       "m2_nm", "stress_ea_pa", "stress_te_pa"});
+    for (const auto& run : runs) {
+      for (const auto& p : run.profiles) {
+        for (std::size_t i = 0; i < p.s.size(); ++i) {
+          csv.row(run.tsr, p.azimuth_deg, p.blade, p.s[i], p.s[i] / model.length(), p.tau[i],
+                  p.m1[i], p.m2[i], p.stress_ea[i], p.stress_te[i]);
+        }
+      }
+    }
+    csv.close();
+  }
+  // Spectra of blade 1 after the transient (an integer number of revolutions).
+  const AeroelasticRun& main = runs.front();
+  {
+    const auto spr = static_cast<std::size_t>(rs.steps_per_rev);
+    const std::size_t full = main.records.size() / spr * spr;
+    // as for the statistics: at least the last revolution is kept
+    const std::size_t skip =
+        std::min(static_cast<std::size_t>(s.transient_revs) * spr, full > spr ? full - spr : 0);
+    std::vector<std::vector<double>> ch(6);
+    for (std::size_t i = std::min(skip, full); i < full; ++i) {
+      const auto& b = main.records[i].blades.front();
+      ch[0].push_back(b.equator(beam::kU));
+      ch[1].push_back(b.equator(beam::kV));
+      ch[2].push_back(b.equator(beam::kW));
+      ch[3].push_back(b.equator(beam::kAlpha));
+      ch[4].push_back(b.root_stress_te);
+      ch[5].push_back(b.root_tau);
+    }
+    const double dt = core::two_pi / (rs.omega * rs.steps_per_rev);
+    std::vector<std::vector<std::pair<double, double>>> sp;
+    for (const auto& x : ch)
+      sp.push_back(amplitude_spectrum(x, dt));
+    io::CsvWriter csv(
+        out.file("spectra.csv"),
+        {"freq_hz", "freq_rad_s", "harmonic_per_rev", "eq_u_amp_m", "eq_v_amp_m", "eq_w_amp_m",
+         "eq_alpha_amp_rad", "root_stress_te_amp_pa", "root_tau_amp_n"});
+    const double f_rot = rs.omega / core::two_pi;
+    for (std::size_t k = 0; !sp.empty() && k < sp[0].size(); ++k) {
+      const double f = sp[0][k].first;
+      csv.row(f, core::two_pi * f, f / f_rot, sp[0][k].second, sp[1][k].second, sp[2][k].second,
+              sp[3][k].second, sp[4][k].second, sp[5][k].second);
+    }
+    csv.close();
+  }
+  if (runs.size() > 1) {
+    io::CsvWriter csv(out.file("vibratory_stress.csv"),
+                      {"wind_speed_mps", "wind_speed_mph", "tsr", "cp",
+                       "root_te_vibratory_stress_pa", "root_te_vibratory_stress_psi"});
+    for (const auto& r : runs) {
+      csv.row(r.wind_speed, r.wind_speed * 3600.0 / 1609.344, r.tsr, r.cp, r.root_te_vibratory,
+              core::pa_to_psi(r.root_te_vibratory));
+    }
+    csv.close();
+  }
+  nlohmann::json points = nlohmann::json::array();
+  double seconds = 0.0;
+  bool partial = false;
+  for (const auto& r : runs) {
+    seconds += r.seconds;
+    partial = partial || r.partial;
+    nlohmann::json revs = nlohmann::json::array();
+    for (const auto& q : r.revolutions)
+      revs.push_back(q.root_te_vibratory / 1e6);
+    points.push_back({{"tsr", r.tsr},
+                      {"wind_speed_mps", r.wind_speed},
+                      {"cp", r.cp},
+                      {"root_te_vibratory_stress_mpa", r.root_te_vibratory / 1e6},
+                      {"root_te_vibratory_stress_psi", core::pa_to_psi(r.root_te_vibratory)},
+                      {"vibratory_stress_per_revolution_mpa", revs},
+                      {"equator_u_mean_m", r.equator_u_mean},
+                      {"root_axial_force_mean_n", r.root_tau_mean},
+                      {"root_axial_stress_mean_mpa", r.root_stress_ea_mean / 1e6},
+                      {"settled_after_revs", r.settled_after_revs},
+                      {"amplitudes_settled_after_revs", r.amplitudes_settled_after_revs},
+                      {"steps_done", r.records.size()},
+                      {"partial", r.partial},
+                      {"run_time_s", r.seconds},
+                      {"interactions", r.interactions},
+                      {"snapshots", r.snapshots}});
+  }
+  nlohmann::json j = {{"case", c.name},
+                      {"config", c.config_path},
+                      {"mode", "aeroelastic"},
+                      {"partial", partial},
+                      {"tsr", main.tsr},
+                      {"wind_speed_mps", main.wind_speed},
+                      {"cp", main.cp},
+                      {"root_te_vibratory_stress_mpa", main.root_te_vibratory / 1e6},
+                      {"equator_u_mean_m", main.equator_u_mean},
+                      {"root_axial_force_mean_n", main.root_tau_mean},
+                      {"root_axial_stress_mean_mpa", main.root_stress_ea_mean / 1e6},
+                      {"settled_after_revs", main.settled_after_revs},
+                      {"amplitudes_settled_after_revs", main.amplitudes_settled_after_revs},
+                      {"root", "bottom hub attachment (s = blade length)"},
+                      {"transient_revs_excluded", s.transient_revs},
+                      {"structure",
+                       {{"mesh_elements", model.elements()},
+                        {"substeps", s.coupling.substeps},
+                        {"damping_ratio", s.coupling.damping_ratio},
+                        {"damping_mode", s.coupling.damping_mode},
+                        {"initial_state",
+                         s.coupling.initial == coupling::InitialState::kStatic ? "static" : "zero"},
+                        {"damping_beta_s", main.beta},
+                        {"reference_frequency_rad_s", main.omega_ref}}},
+                      {"run_time_s", seconds},
+                      {"points", points}};
+  io::write_json(out.file("summary.json"), j);
+  if (plot) {
+    std::vector<std::string> scripts;
+    scripts.push_back(out.file("displacement.gp"));
+    out.file("displacement.png");
+    scripts.push_back(out.file("displacement_stress.gp"));
+    out.file("root_stress.png");
+    plot_history(c, main, scripts.front());
+    {
+      scripts.push_back(out.file("spectra.gp"));
+      out.file("spectra.png");
+      std::ofstream gp(scripts.back());
+      gp << "set terminal pngcairo size 1000,600 font ',11'\nset output 'spectra.png'\n"
+         << "set datafile separator ','\nset key autotitle columnhead\nset grid\n"
+         << "set title 'Equator deflection spectra after the start-up transient: " << c.name
+         << "'\nset xlabel 'frequency [per revolution]'\nset ylabel 'amplitude [mm]'\n"
+         << "set logscale y\nset xrange [0:8]\nset xtics 1\n"
+         << "plot 'spectra.csv' every ::1 u 3:($4*1000) w lp pt 7 ps 0.6 lw 1.5 "
+            "title 'u (plunge)', '' every ::1 u 3:($5*1000) w lp pt 5 ps 0.6 lw 1.5 "
+            "title 'v (chordwise)'\n";
+    }
+    if (runs.size() > 1) {
+      scripts.push_back(out.file("vibratory_stress.gp"));
+      out.file("vibratory_stress.png");
+      std::ofstream gp(scripts.back());
+      gp << "set terminal pngcairo size 900,600 font ',11'\nset output 'vibratory_stress.png'\n"
+         << "set title 'Trailing-edge vibratory stress at the root: " << c.name << " at "
+         << c.rotor_speed_rpm << " rpm (cf. thesis Fig. 4.11)'\nset grid\n"
+         << "set xlabel 'wind speed [mph]'\nset ylabel 'vibratory stress [psi]'\n"
+         << "plot '-' w lp pt 7 lw 2 title 'vawt aeroelastic'\n";
+      for (const auto& r : runs) {
+        gp << r.wind_speed * 3600.0 / 1609.344 << ' ' << core::pa_to_psi(r.root_te_vibratory)
+           << '\n';
+      }
+      gp << "e\n";
+    }
+    for (const auto& gp : scripts) {
+      std::string err;
+      if (!io::run_gnuplot(gp, &err)) {
+        log << "vawt-transient: warning: plotting " << gp.substr(gp.find_last_of('/') + 1)
+            << " failed (is gnuplot installed?): " << err << '\n';
+      }
+    }
+  }
+}
+
+}  // namespace vawt::app
