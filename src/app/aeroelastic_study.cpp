@@ -223,6 +223,7 @@ AeroelasticRun run_aeroelastic(const beam::BeamModel& model, const AeroelasticSe
   if (run.profiles.empty() && !run.records.empty()) take_profiles(run.records.back().azimuth_deg);
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   run.interactions = sim.aero().interactions();
+  run.structure_seconds = sim.structure_seconds();
 
   // Per-revolution statistics (blade 1).
   const auto spr = static_cast<std::size_t>(rs.steps_per_rev);
@@ -488,6 +489,7 @@ void write_aeroelastic_study(const io::Case& c, const beam::BeamModel& model,
                       {"steps_done", r.records.size()},
                       {"partial", r.partial},
                       {"run_time_s", r.seconds},
+                      {"structure_time_s", r.structure_seconds},
                       {"interactions", r.interactions},
                       {"snapshots", r.snapshots}});
   }

@@ -82,6 +82,7 @@ struct AeroelasticRun {
   double root_stress_ea_mean = 0.0;  ///< [Pa]
   double beta = 0.0, omega_ref = 0.0;
   double seconds = 0.0, interactions = 0.0;
+  double structure_seconds = 0.0;  ///< of `seconds`: loads, Newmark substeps and feedback [s]
 };
 
 /// Runs one operating point (wind speed [m/s]). `stop` (may be null) ends the run early.

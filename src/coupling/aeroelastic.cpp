@@ -1,6 +1,7 @@
 #include "coupling/aeroelastic.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -184,6 +185,7 @@ void AeroelasticSimulation::check_state(int blade) const {
 
 void AeroelasticSimulation::step() {
   vortex_.step();
+  const auto t0 = std::chrono::steady_clock::now();
   update_loads();
   for (std::size_t b = 0; b < states_.size(); ++b) {
     for (int k = 0; k < settings_.substeps; ++k)
@@ -191,6 +193,8 @@ void AeroelasticSimulation::step() {
     check_state(static_cast<int>(b));
   }
   if (settings_.feedback) update_deflections();
+  structure_seconds_ +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace vawt::coupling

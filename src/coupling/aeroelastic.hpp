@@ -72,6 +72,8 @@ class AeroelasticSimulation {
   const beam::BeamModel& model() const { return model_; }
   const beam::NewmarkIntegrator& integrator() const { return *newmark_; }
   const std::vector<beam::NewmarkState>& states() const { return states_; }
+  /// Wall time spent outside the wake model: loads, Newmark substeps, deflection feedback [s].
+  double structure_seconds() const { return structure_seconds_; }
   double damping_beta() const { return beta_; }              ///< [s]
   double reference_frequency() const { return omega_ref_; }  ///< omega_k used for beta [rad/s]
   /// Section state of blade b at arc length s (linear between FEM nodes).
@@ -91,6 +93,7 @@ class AeroelasticSimulation {
   aero::OperatingPoint op_;
   CouplingSettings settings_;
   double beta_ = 0.0, omega_ref_ = 0.0;
+  double structure_seconds_ = 0.0;
   std::unique_ptr<beam::NewmarkIntegrator> newmark_;
   std::vector<beam::NewmarkState> states_;
   std::vector<Eigen::VectorXd> loads_;
