@@ -251,6 +251,7 @@ section::SectionProperties read_section_spec(const Node& s, nlohmann::json& info
     p = res.props;
     info["type"] = "naca_shell";
     info["material"] = spec.material.name;
+    info["yield_stress_pa"] = spec.material.yield_stress;
     info["wall_area_m2"] = res.walls.area;
     info["shear_centre_x_over_c"] = res.walls.xi_shear_centre / spec.chord;
     info["centroid_x_over_c"] = res.walls.xi_centroid / spec.chord;
@@ -505,8 +506,9 @@ TransientConfig read_transient(const std::optional<Node>& t) {
 Case read_case(const Node& root, const std::string& file, const LoadOptions& opt) {
   Case c;
   c.config_path = file;
-  root.expect_keys(
-      {"name", "rotor", "geometry", "section", "structure", "modal", "aero", "wind", "transient"});
+  root.expect_keys({"name", "rotor", "geometry", "section", "structure", "modal", "aero", "wind",
+                    "transient", "optimize"});
+  root.ignore("optimize");  // vawt-optimize's own section (optimize/problem.hpp)
   c.name = root.text_or("name", std::filesystem::path(file).stem().string(), "a case name");
   const Node rotor = root.child("rotor");
   rotor.expect_keys({"blades", "rotor_speed_rpm"});

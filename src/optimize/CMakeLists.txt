@@ -1,0 +1,1 @@
+vawt_module(optimize SOURCES problem.cpp search.cpp DEPS vawt::io NLopt::nlopt yaml-cpp)

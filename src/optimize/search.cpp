@@ -1,0 +1,232 @@
+#include "optimize/search.hpp"
+
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <ostream>
+
+#include "core/error.hpp"
+#include "core/units.hpp"
+
+namespace vawt::optimize {
+
+bool better(const Evaluation& a, const Evaluation& b) {
+  if (a.feasible != b.feasible) return a.feasible;
+  if (a.feasible) return a.scaled < b.scaled;
+  const double va = a.violation(), vb = b.violation();
+  if (va != vb) return va < vb;
+  return a.scaled < b.scaled;
+}
+
+namespace {
+
+constexpr double kPenalty = 10.0;
+constexpr double kFailed = 1e3;
+
+struct Context {
+  Problem* problem = nullptr;
+  SearchResult* result = nullptr;
+  std::ostream* log = nullptr;
+  const std::atomic<bool>* stop = nullptr;
+  nlopt::opt* opt = nullptr;
+  int combination = 0;
+  std::string stage;
+  int budget_left = 0;
+  std::map<std::vector<double>, std::size_t> cache;  ///< scaled point -> history index
+};
+
+std::vector<double> to_physical(const Problem& p, const std::vector<double>& u) {
+  std::vector<double> x(u.size());
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    const Variable& v = p.variables[i];
+    x[i] = v.lower + std::clamp(u[i], 0.0, 1.0) * (v.upper - v.lower);
+  }
+  return x;
+}
+
+std::vector<double> to_scaled(const Problem& p, const std::vector<double>& x) {
+  std::vector<double> u(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const Variable& v = p.variables[i];
+    u[i] = (x[i] - v.lower) / (v.upper - v.lower);
+  }
+  return u;
+}
+
+void report(Context& c, const Evaluation& e, std::size_t index) {
+  if (!c.log) return;
+  auto& os = *c.log;
+  os << "vawt-optimize: eval " << index + 1 << " (" << c.stage;
+  if (c.problem->combinations().size() > 1) os << ", combination " << c.combination + 1;
+  os << "): objective " << core::format_number(e.objective) << ", mass "
+     << core::format_number(e.mass) << " kg, min margin "
+     << core::format_number(e.min_margin_percent) << " %, "
+     << (e.feasible ? std::string("feasible") : "violation " + core::format_number(e.violation()))
+     << "\n";
+}
+
+const Evaluation& evaluate(Context& c, const std::vector<double>& u) {
+  auto it = c.cache.find(u);
+  if (it != c.cache.end()) return c.result->history[it->second];
+  Evaluation e = c.problem->evaluate(to_physical(*c.problem, u), c.combination);
+  const std::size_t index = c.result->history.size();
+  const bool improved = c.result->best < 0 || better(e, c.result->best_evaluation());
+  c.result->history.push_back(std::move(e));
+  c.result->stage.push_back(c.stage);
+  c.cache[u] = index;
+  --c.budget_left;
+  if (improved) {
+    c.result->best = static_cast<int>(index);
+    report(c, c.result->history[index], index);
+  }
+  if ((c.stop && c.stop->load()) || c.budget_left <= 0) {
+    if (c.stop && c.stop->load()) c.result->stopped = true;
+    if (c.opt) c.opt->force_stop();
+  }
+  return c.result->history[index];
+}
+
+double penalized(const Evaluation& e) {
+  if (!e.ok) return kFailed;
+  return e.scaled + kPenalty * e.violation();
+}
+
+double objective_fn(const std::vector<double>& u, std::vector<double>& /*grad*/, void* data) {
+  return penalized(evaluate(*static_cast<Context*>(data), u));
+}
+
+double plain_objective_fn(const std::vector<double>& u, std::vector<double>& /*grad*/, void* data) {
+  const Evaluation& e = evaluate(*static_cast<Context*>(data), u);
+  return e.ok ? e.scaled : kFailed;
+}
+
+/// COBYLA's constraints: the margin per mode and harmonic, then the other constraints.
+std::size_t cobyla_constraint_count(const Problem& p) {
+  const std::size_t pairs =
+      p.constraint_enabled(0)
+          ? static_cast<std::size_t>(p.constraints.modes * p.constraints.harmonics)
+          : 1;
+  return pairs + constraint_names().size() - 1;
+}
+
+void constraints_fn(unsigned m, double* result, unsigned n, const double* u, double* /*grad*/,
+                    void* data) {
+  Context& c = *static_cast<Context*>(data);
+  const Evaluation& e = evaluate(c, std::vector<double>(u, u + n));
+  const std::size_t others = constraint_names().size() - 1;
+  const std::size_t pairs = m - others;
+  for (std::size_t i = 0; i < pairs; ++i) {
+    // a design with fewer tracked modes than asked repeats the aggregate
+    result[i] = !e.ok ? 1.0 : e.margin_g.size() == pairs ? e.margin_g[i] : e.g[0];
+  }
+  for (std::size_t i = 0; i < others; ++i)
+    result[pairs + i] = e.ok ? e.g[1 + i] : 1.0;
+}
+
+nlopt::algorithm global_algorithm(const std::string& name) {
+  if (name == "direct-l") return nlopt::GN_DIRECT_L;
+  if (name == "isres") return nlopt::GN_ISRES;
+  return nlopt::GN_CRS2_LM;
+}
+
+/// Runs one NLopt stage from u (updated to its result).
+void run_stage(Context& c, nlopt::algorithm algo, bool native_constraints, int budget,
+               std::vector<double>& u, double initial_step) {
+  const unsigned n = static_cast<unsigned>(u.size());
+  nlopt::opt opt(algo, n);
+  c.opt = &opt;
+  c.budget_left = budget;
+  opt.set_lower_bounds(std::vector<double>(n, 0.0));
+  opt.set_upper_bounds(std::vector<double>(n, 1.0));
+  opt.set_maxeval(budget + 1);  // a cached revisit does not count against ours
+  if (native_constraints) {
+    opt.set_min_objective(plain_objective_fn, &c);
+    opt.add_inequality_mconstraint(constraints_fn, &c,
+                                   std::vector<double>(cobyla_constraint_count(*c.problem), 1e-9));
+  } else {
+    opt.set_min_objective(objective_fn, &c);
+  }
+  if (algo == nlopt::LN_COBYLA || algo == nlopt::LN_BOBYQA) {
+    opt.set_xtol_rel(c.problem->search.xtol);
+    opt.set_initial_step(std::vector<double>(n, initial_step));
+  }
+  double f = 0.0;
+  try {
+    opt.optimize(u, f);
+  } catch (const nlopt::forced_stop&) {
+  } catch (const nlopt::roundoff_limited&) {
+  } catch (const std::invalid_argument& e) {
+    throw core::NumericalError(std::string("NLopt rejected the problem: ") + e.what());
+  } catch (const std::runtime_error&) {
+    // a generic NLopt failure: keep what was evaluated
+  }
+  c.opt = nullptr;
+}
+
+}  // namespace
+
+SearchResult run_search(Problem& p, std::ostream* log, const std::atomic<bool>* stop) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SearchResult r;
+  const auto combos = p.combinations();
+  const int per = std::max(2, p.search.max_evals / static_cast<int>(combos.size()));
+  for (std::size_t ci = 0; ci < combos.size(); ++ci) {
+    if (stop && stop->load()) {
+      r.stopped = true;
+      break;
+    }
+    Context c;
+    c.problem = &p;
+    c.result = &r;
+    c.log = log;
+    c.stop = stop;
+    c.combination = static_cast<int>(ci);
+    c.stage = "start";
+    c.budget_left = per;
+    std::vector<double> u = to_scaled(p, p.start());
+    if (ci == 0) {
+      // the objective's reference: the start design of the first combination
+      p.objective_reference = 1.0;
+      Evaluation e0 = p.evaluate(p.start(), 0);
+      if (e0.ok) {
+        p.objective_reference =
+            p.objective == Objective::kWeighted ? e0.mass : std::max(std::abs(e0.objective), 1e-12);
+        if (p.objective == Objective::kMinMargin) p.objective_reference = 100.0;
+      }
+    }
+    const std::size_t first = r.history.size();
+    evaluate(c, u);
+    if (p.variables.empty()) continue;
+    const int global_budget = p.search.global == "none" || p.search.local == "none"
+                                  ? (p.search.global == "none" ? 0 : per - 1)
+                                  : static_cast<int>(p.search.global_share * per);
+    if (global_budget > 0) {
+      c.stage = "global";
+      nlopt::srand(p.search.seed + static_cast<unsigned>(ci));
+      std::vector<double> ug = u;
+      run_stage(c, global_algorithm(p.search.global), false, global_budget, ug, 0.0);
+    }
+    const int used = static_cast<int>(r.history.size() - first);
+    const int local_budget = per - used;
+    if (p.search.local != "none" && local_budget > 0 && !(stop && stop->load())) {
+      // from the best point of this combination
+      std::size_t b = first;
+      for (std::size_t i = first; i < r.history.size(); ++i) {
+        if (better(r.history[i], r.history[b])) b = i;
+      }
+      std::vector<double> ul = to_scaled(p, r.history[b].x);
+      c.stage = "local";
+      const bool cobyla = p.search.local == "cobyla";
+      run_stage(c, cobyla ? nlopt::LN_COBYLA : nlopt::LN_BOBYQA, cobyla, local_budget, ul,
+                global_budget > 0 ? 0.01 : 0.1);
+    }
+  }
+  r.feasible = r.best >= 0 && r.best_evaluation().feasible;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace vawt::optimize

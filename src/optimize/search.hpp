@@ -1,0 +1,40 @@
+#pragma once
+/// \file
+/// The NLopt search behind `vawt-optimize`: per combination of the choice keys, a global stage
+/// (DIRECT-L, ISRES or CRS2 on the penalized objective) and then a local one from its best point
+/// (COBYLA with the constraints as such, or BOBYQA on the penalized objective), over the
+/// variables scaled to [0, 1]. Every evaluation is kept (in order) for history.csv.
+///
+/// Penalized objective: scaled objective + 10 sum max(0, g_i); a design that cannot be built or
+/// solved scores 1e3. The best design is the feasible one of smallest objective, or, if none is
+/// feasible, the one of smallest total violation.
+///
+/// Usage:
+///   vawt::optimize::SearchResult r = vawt::optimize::run_search(problem, &std::cerr, nullptr);
+#include <atomic>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "optimize/problem.hpp"
+
+namespace vawt::optimize {
+
+struct SearchResult {
+  std::vector<Evaluation> history;  ///< every evaluation, in order
+  std::vector<std::string> stage;   ///< "start", "global" or "local", per evaluation
+  int best = -1;                    ///< index into history
+  bool feasible = false;            ///< the best design meets every constraint
+  bool stopped = false;             ///< ended early by `stop`
+  double seconds = 0.0;             ///< wall time [s]
+  const Evaluation& best_evaluation() const { return history.at(static_cast<std::size_t>(best)); }
+};
+
+/// Runs the search. `log` (may be null) gets a line per improvement of the best design.
+/// Sets problem.objective_reference from the start design. Deterministic for a given seed.
+SearchResult run_search(Problem& problem, std::ostream* log, const std::atomic<bool>* stop);
+
+/// True if a is a better design than b (feasible first, then objective, then violation).
+bool better(const Evaluation& a, const Evaluation& b);
+
+}  // namespace vawt::optimize

@@ -1,0 +1,1 @@
+vawt_test(optimize verification SOURCES verification_optimize.cpp DEPS vawt::optimize)

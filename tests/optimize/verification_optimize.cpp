@@ -1,0 +1,347 @@
+// vawt-optimize's search against answers known without it:
+//   - a straight clamped-clamped blade at rest whose first (flatwise) frequency must reach a
+//     target: the lightest wall thickness is the one where the Euler-Bernoulli closed form
+//     f_1 = (beta_1 L)^2 / (2 pi L^2) sqrt(EI_flat / m), beta_1 L = 4.730040745 (Blevins,
+//     Formulas for Natural Frequency and Mode Shape, Table 8-1), meets the target, with EI_flat
+//     and m from the section calculator (a non-structural mass makes f_1 rise with the wall);
+//   - a rotating blade whose margin from 2P must be active at the optimum: the optimum wall is
+//     the root of clearance(t) = required margin, found by bisection on the problem's own
+//     evaluation (a check of the search, not of the modal engine);
+//   - the best design written as a config and re-read from that file meets every constraint
+//     when analysed by the modal engine directly;
+//   - same seed, same search; an impossible problem reports the least-violating design.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include "beam/beam_model.hpp"
+#include "core/error.hpp"
+#include "core/units.hpp"
+#include "io/config.hpp"
+#include "modal/campbell.hpp"
+#include "optimize/problem.hpp"
+#include "optimize/search.hpp"
+#include "test_util.hpp"
+
+using namespace vawt;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kL = 12.0;
+constexpr double kBeta1L = 4.730040745;
+
+/// A straight clamped blade with a 6063-T6 NACA 0015 shell and 8 kg/m of non-structural mass.
+/// Overrides make it the closed form's beam while EI_flat and m still follow the wall: the mass
+/// offset zero (flatwise bending uncoupled from torsion), the flatwise shear stiffness huge and
+/// lambda = 1 - 1e-9 (no flatwise rotary inertia). The shell's own GA_flat (3e6 N) would lower
+/// f_1 by (beta L)^2 EI / (2 GA L^2) ~ 0.5 %, which the flat f_1(t) near its top turns into ~4 %
+/// on the wall.
+std::string blade_yaml(double rpm, const std::string& optimize) {
+  return "name: clamped\n"
+         "rotor: {blades: 3, rotor_speed_rpm: " +
+         std::to_string(rpm) +
+         "}\n"
+         "geometry: {type: straight, radius_m: 3.0, height_m: 12.0}\n"
+         "section:\n"
+         "  type: naca_shell\n"
+         "  chord_m: 0.5\n"
+         "  thickness_ratio: 0.15\n"
+         "  wall_thickness_m: 0.004\n"
+         "  material: aluminium-6063-t6\n"
+         "  nonstructural_mass_kg_m: 8.0\n"
+         "  overrides: {mass_offset_xalpha: 0.0, GA_flatwise_n: 1.0e14, lambda: 0.999999999}\n"
+         "structure: {mesh_elements: 40}\n"
+         "modal: {modes: 4, rpm_min: 0, rpm_max: 60, rpm_step: 5}\n" +
+         optimize;
+}
+
+/// Writes a config into the test's temporary folder and returns its path.
+std::string write_config(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "vawt_test_optimize";
+  fs::create_directories(dir);
+  const fs::path p = dir / (name + ".yaml");
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+section::SectionProperties section_with_wall(double t,
+                                             const std::string& material = "aluminium-6063-t6") {
+  std::string y = blade_yaml(0.0, "");
+  const std::string mat = "material: aluminium-6063-t6";
+  y.replace(y.find(mat), mat.size(), "material: " + material);
+  const std::string key = "wall_thickness_m: 0.004";
+  std::ostringstream value;
+  value << std::setprecision(17) << t;
+  y.replace(y.find(key), key.size(), "wall_thickness_m: " + value.str());
+  return io::load_case_from_string(y, "clamped.yaml").sections.at(0.0);
+}
+
+double euler_bernoulli_f1(double t, const std::string& material = "aluminium-6063-t6") {
+  const section::SectionProperties p = section_with_wall(t, material);
+  return kBeta1L * kBeta1L / (core::two_pi * kL * kL) * std::sqrt(p.EI_flat / p.mass);
+}
+
+/// Bisection for g(t) = 0 on [a, b], g(a) < 0 < g(b) (or the reverse).
+template <class F>
+double bisect(F g, double a, double b) {
+  double ga = g(a);
+  for (int i = 0; i < 40; ++i) {  // bracket 5 mm / 2^40: below 1e-14 relative
+    const double m = 0.5 * (a + b);
+    const double gm = g(m);
+    if ((gm < 0.0) == (ga < 0.0)) {
+      a = m;
+      ga = gm;
+    } else {
+      b = m;
+    }
+  }
+  return 0.5 * (a + b);
+}
+
+// The bounds keep to walls where f_1 rises with the wall: past ~8 mm the profile's outer surface,
+// fixed, makes EI_flat grow more slowly than the mass and f_1 falls again.
+const char* kTargetSection =
+    "optimize:\n"
+    "  objective: mass\n"
+    "  variables: {section.wall_thickness_m: [0.002, 0.007]}\n"
+    "  constraints: {modes: 1, harmonics: 0, band_rpm: [0, 0], min_first_frequency_hz: 2.5}\n";
+
+struct Algorithms {
+  const char* global;
+  const char* local;
+};
+void PrintTo(const Algorithms& a, std::ostream* os) {
+  *os << a.global << "+" << a.local;
+}
+
+class TargetFrequency : public ::testing::TestWithParam<Algorithms> {};
+
+TEST_P(TargetFrequency, OptimumWallMatchesEulerBernoulli) {
+  const double target = 2.5;
+  // the closed form's optimum: the wall at which f_1(t) = target
+  const double t_exact =
+      bisect([&](double t) { return euler_bernoulli_f1(t) - target; }, 0.002, 0.007);
+  const std::string cfg = write_config(
+      std::string("target_") + GetParam().global + "_" + GetParam().local,
+      blade_yaml(0.0, std::string(kTargetSection) + "  search: {global: " + GetParam().global +
+                          ", local: " + GetParam().local + ", max_evals: 120, xtol: 1e-8}\n"));
+  optimize::Problem p = optimize::load_problem(cfg);
+  const optimize::SearchResult r = optimize::run_search(p, nullptr, nullptr);
+  ASSERT_TRUE(r.feasible);
+  const optimize::Evaluation& best = r.best_evaluation();
+  // 0.5 %: the issue's tolerance. What remains besides the search's own convergence is the
+  // mixed FEM's discretization (O(h^4), ~1e-6 at 40 elements) and the shear and rotary-inertia
+  // corrections the closed form leaves out, (beta L)^2 r^2 / L^2 ~ 1e-4 for r ~ 3 cm.
+  EXPECT_REL_NEAR(best.x[0], t_exact, 0.005, "issue 5's tolerance on the optimum wall");
+  // and the frequency constraint is active there (the mass grows with the wall)
+  EXPECT_NEAR(best.f1_min_hz, target, 2e-3 * target);
+  EXPECT_LT(best.x[0], 0.007);
+  EXPECT_GT(best.x[0], 0.002);
+  std::cout << "optimum wall " << best.x[0] * 1e3 << " mm vs closed form " << t_exact * 1e3
+            << " mm (" << r.history.size() << " evaluations)\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Algorithms, TargetFrequency,
+    ::testing::Values(Algorithms{"none", "cobyla"}, Algorithms{"direct-l", "cobyla"},
+                      Algorithms{"crs2", "bobyqa"}, Algorithms{"isres", "cobyla"}),
+    [](const auto& param_info) {
+      std::string n = std::string(param_info.param.global) + "_" + param_info.param.local;
+      for (char& c : n) {
+        if (c == '-') c = '_';
+      }
+      return n;
+    });
+
+TEST(Choices, EachMaterialSearchedTheLightestChosen) {
+  // Per material the lightest wall reaching 2.5 Hz from the closed form; the search must pick
+  // the material whose closed-form optimum is lightest, with its wall. Over the 2-7 mm walls
+  // f_1 spans 2.13-2.60 Hz in 6063-T6 (optimum inside), 2.72-2.90 Hz in steel (optimum at the
+  // 2 mm bound, heavier) and 1.42-1.83 Hz in glass-epoxy (E / rho 14e6 m^2/s^2 against 25e6
+  // for the metals: infeasible).
+  const std::vector<std::string> materials = {"aluminium-6063-t6", "steel", "glass-epoxy"};
+  std::string best_material;
+  double best_mass = std::numeric_limits<double>::infinity(), best_t = 0.0;
+  for (const std::string& m : materials) {
+    const auto g = [&](double t) { return euler_bernoulli_f1(t, m) - 2.5; };
+    if (g(0.007) < 0.0) continue;  // not even the thickest wall reaches the target
+    // the thinnest wall that does (the lower bound if that already does)
+    const double t = g(0.002) >= 0.0 ? 0.002 : bisect(g, 0.002, 0.007);
+    const double mass = 3.0 * kL * section_with_wall(t, m).mass;
+    if (mass < best_mass) best_material = m, best_mass = mass, best_t = t;
+  }
+  ASSERT_FALSE(best_material.empty());
+  std::cout << "closed form: " << best_material << ", wall " << best_t * 1e3 << " mm, " << best_mass
+            << " kg\n";
+  const std::string cfg = write_config(
+      "choices", blade_yaml(0.0, std::string(kTargetSection) +
+                                     "  choices: {section.material: [aluminium-6063-t6, steel, "
+                                     "glass-epoxy]}\n"
+                                     "  search: {global: none, local: cobyla, max_evals: 150, "
+                                     "xtol: 1e-8}\n"));
+  optimize::Problem p = optimize::load_problem(cfg);
+  ASSERT_EQ(p.combinations().size(), 3u);
+  const optimize::SearchResult r = optimize::run_search(p, nullptr, nullptr);
+  ASSERT_TRUE(r.feasible);
+  const optimize::Evaluation& best = r.best_evaluation();
+  EXPECT_EQ(p.combinations()[static_cast<std::size_t>(best.combination)][0], best_material);
+  EXPECT_REL_NEAR(best.x[0], best_t, 0.005, "issue 5's tolerance on the optimum wall");
+  EXPECT_REL_NEAR(best.mass, best_mass, 0.005, "follows from the wall");
+  // every combination was searched
+  std::vector<int> seen(3, 0);
+  for (const auto& e : r.history)
+    seen[static_cast<std::size_t>(e.combination)] = 1;
+  EXPECT_EQ(seen, std::vector<int>({1, 1, 1}));
+}
+
+/// At 55-65 rpm the blade's first (flatwise) mode sits just above 2P; a thin wall (more of the
+/// mass non-structural) brings it down onto 2P, so the lightest blade is the one whose margin
+/// from 2P is exactly the required 4 % (the most the 7 mm upper bound gives is 4.8 %).
+optimize::Problem margin_problem(const std::string& name, const std::string& search,
+                                 double margin = 4.0) {
+  return optimize::load_problem(write_config(
+      name, blade_yaml(60.0,
+                       "optimize:\n"
+                       "  objective: mass\n"
+                       "  variables: {section.wall_thickness_m: [0.002, 0.007]}\n"
+                       "  constraints: {modes: 1, harmonics: 6, margin_percent: " +
+                           std::to_string(margin) +
+                           ", band_rpm: [55, 65], overspeed_rpm: 80, safety_factor: 2}\n"
+                           "  search: {" +
+                           search + "}\n")));
+}
+
+TEST(MarginConstraint, ActiveAtTheOptimum) {
+  optimize::Problem p = margin_problem("margin",
+                                       "global: direct-l, local: cobyla, max_evals: 100, "
+                                       "xtol: 1e-8");
+  const optimize::SearchResult r = optimize::run_search(p, nullptr, nullptr);
+  ASSERT_TRUE(r.feasible);
+  const optimize::Evaluation& best = r.best_evaluation();
+  // the lower bound is infeasible, so the margin is what limits the design
+  const optimize::Evaluation lo = p.evaluate({0.002}, 0);
+  ASSERT_LT(lo.min_margin_percent, 4.0);
+  EXPECT_EQ(best.margin_harmonic, 2);
+  EXPECT_NEAR(best.min_margin_percent, 4.0, 1e-4) << "margin not active at the optimum";
+  // the root of clearance(t) = 4 %, by bisection on the same evaluation
+  const double t_root =
+      bisect([&](double t) { return p.evaluate({t}, 0).min_margin_percent - 4.0; }, 0.002, 0.007);
+  // 1e-4: COBYLA stops on xtol 1e-8 of the scaled variable; the margin's slope is smooth here
+  EXPECT_REL_NEAR(best.x[0], t_root, 1e-4, "search converged onto the active margin");
+}
+
+TEST(MarginConstraint, BestDesignReanalysedFromItsConfigMeetsEveryConstraint) {
+  optimize::Problem p = margin_problem("reanalysis", "global: none, local: cobyla, max_evals: 60");
+  const optimize::SearchResult r = optimize::run_search(p, nullptr, nullptr);
+  ASSERT_TRUE(r.feasible);
+  const optimize::Evaluation& best = r.best_evaluation();
+  const std::string path = write_config("reanalysis-best", p.design_yaml(best.x, 0));
+  // from the written file, with the modal engine alone
+  const io::Case c = io::load_case(path);
+  EXPECT_NEAR(c.sections.at(0.0).mass, section_with_wall(best.x[0]).mass, 1e-9);
+  const beam::BeamModel model = beam::build_beam_model(c.path, c.sections, c.beam);
+  modal::CampbellSettings cs;
+  cs.rpm_min = c.modal.campbell.rpm_min;
+  cs.rpm_max = c.modal.campbell.rpm_max;
+  cs.rpm_step = c.modal.campbell.rpm_step;
+  cs.modal = c.modal.campbell.modal;
+  ASSERT_EQ(cs.rpm_min, 55.0);  // the band ...
+  ASSERT_EQ(cs.rpm_max, 80.0);  // ... and the overspeed
+  const modal::CampbellResult cr = modal::campbell_sweep(model, cs);
+  double min_margin = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < cr.rpm.size(); ++j) {
+    const double f1 = cr.tracked.front().omega[j] / core::two_pi;
+    EXPECT_GT(f1, 0.1) << "first frequency gone at " << cr.rpm[j] << " rpm";
+    if (cr.rpm[j] > 65.0) continue;
+    for (int n = 1; n <= 6; ++n) {
+      min_margin = std::min(min_margin, 100.0 * std::abs(f1 / (n * cr.rpm[j] / 60.0) - 1.0));
+    }
+  }
+  // 1e-6 %: the constraint tolerance COBYLA works to (1e-9 on g = (4 - c) / 4)
+  EXPECT_GE(min_margin, 4.0 - 1e-6);
+  // root stress at the overspeed, static centrifugal solution
+  const beam::StaticSolution st =
+      beam::solve_static(model, core::rpm_to_rad_s(80.0), c.modal.campbell.modal.terms);
+  double smax = 0.0;
+  for (int node : {0, model.elements()}) {
+    const auto sp = model.section_at(model.s_node[static_cast<std::size_t>(node)]);
+    for (double x : {0.0, sp.x_te}) {
+      smax = std::max(smax, std::abs(beam::axial_stress(sp, st.yF(6 * node + beam::kTau),
+                                                        st.yF(6 * node + beam::kM1),
+                                                        st.yF(6 * node + beam::kM2), x, 0.0)));
+    }
+  }
+  EXPECT_GT(smax, 0.0);
+  EXPECT_LE(2.0 * smax, 214e6) << "6063-T6 yield 214 MPa over a safety factor 2";
+}
+
+TEST(Search, SameSeedSameHistoryOtherSeedOther) {
+  const std::string search = "global: isres, local: none, max_evals: 40, seed: ";
+  const auto run = [&](int seed) {
+    optimize::Problem p =
+        margin_problem("seed" + std::to_string(seed), search + std::to_string(seed));
+    return optimize::run_search(p, nullptr, nullptr);
+  };
+  const optimize::SearchResult a = run(7), b = run(7), c = run(8);
+  ASSERT_EQ(a.history.size(), b.history.size());
+  for (std::size_t i = 0; i < a.history.size(); ++i) {
+    EXPECT_EQ(a.history[i].x, b.history[i].x) << "evaluation " << i + 1;
+    EXPECT_EQ(a.history[i].objective, b.history[i].objective);
+  }
+  EXPECT_EQ(a.best, b.best);
+  // another seed explores other points (the first is the start design in both)
+  int differ = 0;
+  for (std::size_t i = 1; i < std::min(a.history.size(), c.history.size()); ++i) {
+    differ += a.history[i].x != c.history[i].x ? 1 : 0;
+  }
+  EXPECT_GT(differ, 10);
+}
+
+TEST(Search, ImpossibleMarginReportsTheLeastViolatingDesign) {
+  // 40 % from every harmonic 1P..6P over 55-65 rpm: no frequency is that far from all of them
+  optimize::Problem p =
+      margin_problem("impossible", "global: direct-l, local: cobyla, max_evals: 40", 40.0);
+  const optimize::SearchResult r = optimize::run_search(p, nullptr, nullptr);
+  EXPECT_FALSE(r.feasible);
+  const optimize::Evaluation& best = r.best_evaluation();
+  EXPECT_FALSE(best.feasible);
+  for (const auto& e : r.history) {
+    EXPECT_FALSE(e.feasible);
+    EXPECT_GE(e.violation(), best.violation());
+  }
+  EXPECT_GT(best.g[0], 0.0);  // the margin is what fails
+  EXPECT_LE(best.g[3], 0.0);  // the stress is met
+}
+
+TEST(Problem, BadOptimizeSectionsNameTheKey) {
+  const auto expect_error = [](const std::string& opt, const std::string& key) {
+    const std::string cfg = write_config("bad", blade_yaml(60.0, "optimize:\n" + opt));
+    try {
+      (void)optimize::load_problem(cfg);
+      ADD_FAILURE() << "accepted: " << opt;
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  };
+  expect_error("  variables: {section.wall_thickness_m: [0.01, 0.002]}\n",
+               "optimize.variables.section.wall_thickness_m");
+  expect_error("  variables: {section.no_such_key: [1, 2]}\n",
+               "optimize.variables.section.no_such_key");
+  expect_error("  variables: {section.chord_m: [0.4, 0.6]}\n  objective: lightest\n",
+               "optimize.objective");
+  expect_error("  variables: {section.chord_m: [0.4, 0.6]}\n  search: {global: simplex}\n",
+               "optimize.search.global");
+  expect_error("  variables: {section.chord_m: [0.4, 0.6]}\n  constraints: {modes: 0}\n",
+               "optimize.constraints.modes");
+  expect_error("  choices: {section.material: [aluminium-6063-t6, unobtainium]}\n",
+               "section.material");
+  expect_error("  objective: mass\n", "optimize.variables");
+}
+
+}  // namespace
