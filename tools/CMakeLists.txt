@@ -7,3 +7,6 @@ target_link_libraries(vawt-modal PRIVATE vawt::app vawt_cli vawt::warnings)
 
 add_executable(vawt-transient vawt-transient/main.cpp)
 target_link_libraries(vawt-transient PRIVATE vawt::app vawt_cli vawt::warnings)
+
+add_executable(vawt-optimize vawt-optimize/main.cpp)
+target_link_libraries(vawt-optimize PRIVATE vawt::app vawt_cli vawt::warnings)

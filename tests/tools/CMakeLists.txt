@@ -1,11 +1,13 @@
 # The tools run on every shipped config (smoke): vawt-modal on those with a section, vawt-transient
-# --rigid on those with an aero section. Bad input gives exit status 2, a one-line error naming
+# --rigid on those with an aero section, vawt-optimize (then vawt-modal on its best design) on
+# those with an optimize section. Bad input gives exit status 2, a one-line error naming
 # the key, and no output files.
 file(GLOB _configs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/configs/*.yaml)
 foreach(cfg IN LISTS _configs)
   get_filename_component(name ${cfg} NAME_WE)
   file(STRINGS ${cfg} _has_section REGEX "^section:")
   file(STRINGS ${cfg} _has_aero REGEX "^aero:")
+  file(STRINGS ${cfg} _has_optimize REGEX "^optimize:")
   if(_has_section)
     add_test(NAME tools.smoke.vawt-modal.${name}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke_modal.sh $<TARGET_FILE:vawt-modal> ${cfg}
@@ -20,6 +22,13 @@ foreach(cfg IN LISTS _configs)
     set_tests_properties(tools.smoke.vawt-transient.${name} PROPERTIES LABELS "smoke;tools"
                          TIMEOUT 300)
   endif()
+  if(_has_optimize)
+    add_test(NAME tools.smoke.vawt-optimize.${name}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke_optimize.sh $<TARGET_FILE:vawt-optimize>
+                     $<TARGET_FILE:vawt-modal> ${cfg} ${CMAKE_CURRENT_BINARY_DIR}/out/optimize-${name})
+    set_tests_properties(tools.smoke.vawt-optimize.${name} PROPERTIES LABELS "smoke;tools"
+                         TIMEOUT 300)
+  endif()
 endforeach()
 
 add_test(NAME tools.errors.vawt-modal
@@ -31,3 +40,8 @@ add_test(NAME tools.errors.vawt-transient
                  $<TARGET_FILE:vawt-transient> ${PROJECT_SOURCE_DIR}/configs/sandia-17m.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/bad-transient)
 set_tests_properties(tools.errors.vawt-transient PROPERTIES LABELS "unit;tools" TIMEOUT 300)
+add_test(NAME tools.errors.vawt-optimize
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs_optimize.sh $<TARGET_FILE:vawt-optimize>
+                 ${PROJECT_SOURCE_DIR}/configs/optimize-17m.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/bad-optimize)
+set_tests_properties(tools.errors.vawt-optimize PROPERTIES LABELS "unit;tools" TIMEOUT 300)

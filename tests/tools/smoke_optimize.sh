@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# Smoke test of vawt-optimize on a shipped config, and the independent check of its answer:
+# the best design (best.yaml) is re-analysed by vawt-modal on its own, and every margin, the
+# overspeed and the band are checked from that run's campbell.csv, not from the optimizer's
+# bookkeeping. With --verify the aeroelastic transient runs on it (verify.csv).
+set -euo pipefail
+opt=$1 modal=$2 cfg=$3 out=$4
+rm -rf "$out"
+mkdir -p "$out"
+"$opt" "$cfg" --out "$out/search" --verify --plot >"$out/search.stdout" 2>"$out/search.stderr" || {
+  rc=$?
+  echo "vawt-optimize exit status $rc"
+  cat "$out/search.stderr"
+  exit 1
+}
+cat "$out/search.stdout"
+for f in history.csv best.yaml summary.json verify.csv best-modal/campbell.csv; do
+  [ -s "$out/search/$f" ] || { echo "missing $f"; exit 1; }
+done
+if command -v gnuplot >/dev/null; then
+  [ -s "$out/search/best-modal/campbell.png" ] || { echo "Campbell plot missing"; exit 1; }
+fi
+grep -q "^vawt-optimize: eval .* feasible" "$out/search.stderr" || { echo "no progress lines"; exit 1; }
+# the best design as is, through vawt-modal
+"$modal" "$out/search/best.yaml" --out "$out/reanalysis" --quiet
+python3 - "$out/search/summary.json" "$out/reanalysis/campbell.csv" "$out/search/history.csv" \
+  "$out/search/verify.csv" <<'PY'
+import csv, json, math, sys
+s = json.load(open(sys.argv[1]))
+k = s["problem"]["constraints"]
+assert s["feasible"] is True, s["limiting"]
+rows = list(csv.DictReader(open(sys.argv[2])))
+lo, hi = k["band_rpm"]
+freq = {}
+for r in rows:
+    freq.setdefault(int(r["mode"]), {})[float(r["rpm"])] = float(r["freq_hz"])
+worst = (math.inf, None)
+for m in range(1, k["modes"] + 1):
+    speeds = sorted(w for w in freq[m] if lo - 1e-9 <= w <= hi + 1e-9)
+    assert speeds[0] == lo and speeds[-1] == hi, (m, speeds)
+    for n in range(1, k["harmonics"] + 1):
+        prev = None
+        for w in speeds:
+            r = freq[m][w] / (n * w / 60.0) - 1.0
+            assert prev is None or prev * r > 0, f"mode {m} crosses {n}P near {w} rpm"
+            prev = r
+            worst = min(worst, (100 * abs(r), (m, n, w)))
+# 1e-6 %: COBYLA's constraint tolerance (1e-9 on the normalized margin)
+assert worst[0] >= k["margin_percent"] - 1e-6, worst
+assert abs(worst[0] - s["min_margin_percent"]) < 1e-6 * max(1.0, worst[0]), (worst, s["min_margin_percent"])
+f1_over = freq[1][float(k["overspeed_rpm"])]
+assert f1_over > 0.1, f1_over
+evals = sum(1 for _ in open(sys.argv[3])) - 1
+assert evals == s["evaluations"] <= s["problem"]["search"]["max_evals"], (evals, s["evaluations"])
+for v in csv.DictReader(open(sys.argv[4])):
+    assert 0.0 < float(v["cp"]) < 0.6 and float(v["root_te_vibratory_stress_pa"]) > 0, v
+print(f"ok: {s['evaluations']} evaluations, objective {s['objective']:.4g}, re-analysed min "
+      f"margin {worst[0]:.4f} % (mode {worst[1][0]} vs {worst[1][1]}P at {worst[1][2]:.0f} rpm), "
+      f"f1 at overspeed {f1_over:.3f} Hz")
+PY

@@ -1,0 +1,151 @@
+// vawt-optimize: NLopt searches of blade and rotor designs that keep the frequencies clear of the
+// rotor harmonics (config section "optimize"), with the best design written as a config.
+//   vawt-optimize CONFIG --out DIR [--algorithm GLOBAL+LOCAL] [--max-evals N] [--seed S]
+//                 [--verify] [--data-dir DIR] [--plot] [--quiet]
+// Exit status: 0 a feasible design, 4 none feasible (the least-violating one is written),
+// 2 bad input, 3 numerical failure, 130 interrupted (what was found is written).
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+#include "app/optimize_study.hpp"
+#include "cli_main.hpp"
+#include "core/units.hpp"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_sigint(int) {
+  g_stop.store(true);
+}
+
+constexpr int kExitInfeasible = 4;
+
+/// "direct-l+cobyla", "isres", "cobyla", "none+bobyqa", ... -> (global, local).
+std::pair<std::string, std::string> parse_algorithm(const std::string& text) {
+  const std::vector<std::string> globals = {"direct-l", "isres", "crs2"};
+  const std::vector<std::string> locals = {"cobyla", "bobyqa"};
+  std::string g = "none", l = "none";
+  std::stringstream ss(text);
+  std::string item;
+  int parts = 0;
+  while (std::getline(ss, item, '+')) {
+    ++parts;
+    if (std::find(globals.begin(), globals.end(), item) != globals.end() && g == "none") {
+      g = item;
+    } else if (std::find(locals.begin(), locals.end(), item) != locals.end() && l == "none") {
+      l = item;
+    } else if (item != "none") {
+      throw vawt::core::InputError("--algorithm", text,
+                                   "GLOBAL+LOCAL, GLOBAL or LOCAL with GLOBAL one of direct-l, "
+                                   "isres, crs2 and LOCAL one of cobyla, bobyqa");
+    }
+  }
+  if (parts == 0 || (g == "none" && l == "none")) {
+    throw vawt::core::InputError("--algorithm", text, "at least one algorithm");
+  }
+  return {g, l};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace vawt;
+  CLI::App app{
+      "vawt-optimize: NLopt design searches that keep a Darrieus rotor's frequencies clear of its "
+      "harmonics (light, strong, resonance-free blades)"};
+  std::string config, out_dir, algorithm, data_dir;
+  std::optional<int> max_evals, seed;
+  bool verify = false, plot = false, quiet = false;
+  app.add_option("config", config, "case config with an optimize section (YAML)")->required();
+  app.add_option("--out", out_dir, "output directory")->required();
+  app.add_option("--algorithm", algorithm,
+                 "GLOBAL+LOCAL (direct-l, isres, crs2 + cobyla, bobyqa), or one of them");
+  app.add_option("--max-evals", max_evals, "evaluation budget");
+  app.add_option("--seed", seed, "seed of the stochastic global algorithms");
+  app.add_flag("--verify", verify, "run the aeroelastic transient on the best design");
+  app.add_option("--data-dir", data_dir, "folder searched for airfoil tables");
+  app.add_flag("--plot", plot, "the best design's Campbell diagram (gnuplot)");
+  app.add_flag("--quiet", quiet, "no progress lines, no summary on stdout");
+  cli::parse(app, argc, argv, "vawt-optimize");
+
+  return cli::guarded("vawt-optimize", [&] {
+    io::LoadOptions lo;
+    lo.data_dir = data_dir;
+    optimize::Problem p = optimize::load_problem(config, lo);
+    if (!algorithm.empty()) std::tie(p.search.global, p.search.local) = parse_algorithm(algorithm);
+    if (max_evals) {
+      if (*max_evals < 1)
+        throw core::InputError("--max-evals", std::to_string(*max_evals), "at least 1");
+      p.search.max_evals = *max_evals;
+    }
+    if (seed) {
+      if (*seed < 0) throw core::InputError("--seed", std::to_string(*seed), "0 or more");
+      p.search.seed = static_cast<unsigned>(*seed);
+    }
+    if (verify) {
+      const io::Case c = io::load_case(config, lo);
+      if (!c.aero.present) {
+        throw core::InputError("--verify", config, "a config with an aero section");
+      }
+    }
+    io::Staging out(out_dir);
+    io::Staging modal_out(out_dir + "/best-modal");
+    std::signal(SIGINT, on_sigint);
+    const optimize::SearchResult r = optimize::run_search(p, quiet ? nullptr : &std::cerr, &g_stop);
+    std::signal(SIGINT, SIG_DFL);
+    if (r.best < 0) throw core::NumericalError("vawt-optimize: no design was evaluated");
+    const optimize::Evaluation& best = r.best_evaluation();
+    std::vector<app::VerifyRun> vr;
+    if (verify && best.ok && !r.stopped) vr = app::verify_design(p, best, !quiet);
+    app::write_optimize_study(p, r, vr, out, modal_out, plot, std::cerr);
+    out.commit();
+    modal_out.commit();
+    if (!quiet) {
+      std::cout << "vawt-optimize: " << r.history.size() << " evaluations in "
+                << core::format_number(r.seconds) << " s; best (evaluation " << r.best + 1
+                << "): " << (best.feasible ? "feasible" : "INFEASIBLE") << ", objective "
+                << core::format_number(best.objective) << ", mass "
+                << core::format_number(best.mass) << " kg, min margin "
+                << core::format_number(best.min_margin_percent) << " %\n";
+      for (std::size_t i = 0; i < p.variables.size(); ++i) {
+        std::cout << "  " << p.variables[i].key << " = " << core::format_number(best.x[i]) << "\n";
+      }
+      const auto combos = p.combinations();
+      for (std::size_t i = 0; i < p.choices.size(); ++i) {
+        std::cout << "  " << p.choices[i].key << " = "
+                  << combos[static_cast<std::size_t>(best.combination)][i] << "\n";
+      }
+      std::cout << "  limiting: " << app::limiting_constraint(p, best) << "\n";
+      if (!vr.empty()) {
+        std::printf(
+            "  modal: min margin %.2f %% (mode %d, %dP at %.0f rpm); root centrifugal stress "
+            "%.2f MPa at %.0f rpm\n",
+            best.min_margin_percent, best.margin_mode, best.margin_harmonic, best.margin_rpm,
+            best.root_stress_pa * 1e-6,
+            std::max(p.band(p.design_case(best.x, best.combination)).second,
+                     p.constraints.overspeed_rpm));
+      }
+      for (const auto& v : vr) {
+        std::printf(
+            "  verify: U %.2f m/s (TSR %.2f): CP %.3f, root TE vibratory %.2f MPa (%.0f psi)\n",
+            v.wind_speed, v.tsr, v.cp, v.root_te_vibratory * 1e-6,
+            core::pa_to_psi(v.root_te_vibratory));
+      }
+      std::cout << "  results in " << out_dir
+                << " (best.yaml, history.csv, summary.json, best-modal/)\n";
+    }
+    if (r.stopped) return 130;
+    if (!best.feasible) {
+      std::cerr << "vawt-optimize: no feasible design in " << r.history.size()
+                << " evaluations; the least-violating one is written (best.yaml): "
+                << app::limiting_constraint(p, best) << "\n";
+      return kExitInfeasible;
+    }
+    return 0;
+  });
+}
