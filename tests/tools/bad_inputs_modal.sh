@@ -6,26 +6,9 @@ rm -rf "$work"
 mkdir -p "$work"
 fail=0
 
-check() {  # check NAME EXPECTED_FRAGMENT -- ARGS...
-  local name=$1 frag=$2
-  shift 3
-  local out="$work/out-$name"
-  "$tool" "$@" --out "$out" >"$work/$name.stdout" 2>"$work/$name.stderr"
-  local rc=$?
-  local lines
-  lines=$(wc -l <"$work/$name.stderr")
-  if [ $rc -ne 2 ]; then
-    echo "FAIL $name: exit status $rc, expected 2"; fail=1
-  elif [ "$lines" -ne 1 ]; then
-    echo "FAIL $name: $lines lines of error output, expected 1:"; cat "$work/$name.stderr"; fail=1
-  elif ! grep -qF -- "$frag" "$work/$name.stderr"; then
-    echo "FAIL $name: error does not name '$frag':"; cat "$work/$name.stderr"; fail=1
-  elif [ -e "$out" ]; then
-    echo "FAIL $name: output directory was created"; fail=1
-  else
-    echo "ok   $name: $(cat "$work/$name.stderr")"
-  fi
-}
+# shellcheck source=check_bad_input.sh
+source "$(dirname "$0")/check_bad_input.sh"
+check() { check_bad "$@"; }  # check NAME EXPECTED_FRAGMENT -- ARGS...
 
 mk() {  # mk NAME SED_EXPRESSION : a broken copy of the good config
   sed -e "$2" "$good" >"$work/$1.yaml"

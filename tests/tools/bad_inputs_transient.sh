@@ -8,31 +8,13 @@ mkdir -p "$work"
 fail=0
 cfgdir=$(dirname "$good")
 
+# shellcheck source=check_bad_input.sh
+source "$(dirname "$0")/check_bad_input.sh"
 check() {  # check NAME EXPECTED_FRAGMENT -- ARGS...  (a rigid run)
-  run_check "$@" --rigid
+  check_bad "$@" --rigid --quiet
 }
 check_elastic() {  # check_elastic NAME EXPECTED_FRAGMENT -- ARGS...  (the aeroelastic run)
-  run_check "$@"
-}
-run_check() {
-  local name=$1 frag=$2
-  shift 3
-  local out="$work/out-$name"
-  "$tool" "$@" --out "$out" --quiet >"$work/$name.stdout" 2>"$work/$name.stderr"
-  local rc=$?
-  local lines
-  lines=$(wc -l <"$work/$name.stderr")
-  if [ $rc -ne 2 ]; then
-    echo "FAIL $name: exit status $rc, expected 2"; cat "$work/$name.stderr"; fail=1
-  elif [ "$lines" -ne 1 ]; then
-    echo "FAIL $name: $lines lines of error output, expected 1:"; cat "$work/$name.stderr"; fail=1
-  elif ! grep -qF -- "$frag" "$work/$name.stderr"; then
-    echo "FAIL $name: error does not name '$frag':"; cat "$work/$name.stderr"; fail=1
-  elif [ -e "$out" ]; then
-    echo "FAIL $name: output directory was created"; fail=1
-  else
-    echo "ok   $name: $(cat "$work/$name.stderr")"
-  fi
+  check_bad "$@" --quiet
 }
 
 # configs are written next to the shipped one so that its relative airfoil path still resolves
