@@ -221,13 +221,19 @@ Problem load_problem(const std::string& config_path, const io::LoadOptions& opti
         throw InputError(where("constraints.band_rpm"), "", "[lower, upper] in rpm");
       k.band_lo_rpm = e[0].as_number("a speed in rpm");
       k.band_hi_rpm = e[1].as_number("a speed in rpm");
+      k.band_follows_speed = false;
       if (!(k.band_lo_rpm >= 0.0 && k.band_hi_rpm >= k.band_lo_rpm)) {
         throw InputError(where("constraints.band_rpm"),
                          format_number(k.band_lo_rpm) + ", " + format_number(k.band_hi_rpm),
                          "0 <= lower <= upper");
       }
     } else {
-      k.band_percent = c->non_negative_or("band_percent", 10.0, "a band half-width in % >= 0");
+      k.band_percent =
+          c->non_negative_or("band_percent", k.band_percent, "a band half-width in % >= 0");
+      if (k.band_percent >= 100.0) {
+        throw InputError(where("constraints.band_percent"), format_number(k.band_percent),
+                         "a band half-width below 100 %");
+      }
     }
     k.band_step_rpm = c->positive_or("band_step_rpm", 1.0, "a speed step in rpm (> 0)");
     k.min_first_frequency_hz =
@@ -237,15 +243,13 @@ Problem load_problem(const std::string& config_path, const io::LoadOptions& opti
     k.allowable_stress_pa =
         c->non_negative_or("allowable_stress_pa", 0.0, "a stress in Pa (0: the material's yield)");
     c->finish();
-  } else {
-    k.band_percent = 10.0;
   }
   if (k.safety_factor > 0.0 && k.allowable_stress_pa == 0.0 &&
       !(base.section_info.value("yield_stress_pa", 0.0) > 0.0)) {
     throw InputError(where("constraints.allowable_stress_pa"), "",
                      "an allowable stress: the section's material has no yield stress");
   }
-  if (k.overspeed_rpm > 0.0 && k.band_percent == 0.0 && k.overspeed_rpm < k.band_hi_rpm) {
+  if (k.overspeed_rpm > 0.0 && !k.band_follows_speed && k.overspeed_rpm < k.band_hi_rpm) {
     throw InputError(where("constraints.overspeed_rpm"), format_number(k.overspeed_rpm),
                      "a speed at or above the band's upper end");
   }
@@ -367,7 +371,7 @@ io::Case Problem::design_case(const std::vector<double>& x, int combination) con
 }
 
 std::pair<double, double> Problem::band(const io::Case& c) const {
-  if (constraints.band_percent > 0.0) {
+  if (constraints.band_follows_speed) {
     const double f = constraints.band_percent / 100.0;
     return {c.rotor_speed_rpm * (1.0 - f), c.rotor_speed_rpm * (1.0 + f)};
   }
@@ -423,7 +427,8 @@ Evaluation Problem::evaluate(const std::vector<double>& x, int combination) cons
     for (std::size_t j = 0; j < cr.rpm.size(); ++j) {
       e.f1_min_hz = std::min(e.f1_min_hz, cr.tracked.front().omega[j] / core::two_pi);
     }
-    if (constraints.harmonics > 0 && constraints.margin_percent > 0.0) {
+    const bool margin_constraint = constraint_enabled(0);
+    if (constraints.harmonics > 0) {  // also for the min_margin objective without a constraint
       for (int m = 0; m < constraints.modes && m < static_cast<int>(cr.tracked.size()); ++m) {
         const auto& om = cr.tracked[static_cast<std::size_t>(m)].omega;
         for (int n = 1; n <= constraints.harmonics; ++n) {
@@ -441,8 +446,10 @@ Evaluation Problem::evaluate(const std::vector<double>& x, int combination) cons
           }
           if (!std::isfinite(rmin)) continue;
           const double clearance = 100.0 * std::max(rmin, -rmax);
-          e.margin_g.push_back((constraints.margin_percent - clearance) /
-                               constraints.margin_percent);
+          if (margin_constraint) {
+            e.margin_g.push_back((constraints.margin_percent - clearance) /
+                                 constraints.margin_percent);
+          }
           if (clearance < e.min_margin_percent) {
             e.min_margin_percent = clearance;
             e.margin_mode = m + 1;
@@ -451,7 +458,9 @@ Evaluation Problem::evaluate(const std::vector<double>& x, int combination) cons
           }
         }
       }
-      e.g[0] = (constraints.margin_percent - e.min_margin_percent) / constraints.margin_percent;
+      if (margin_constraint) {
+        e.g[0] = (constraints.margin_percent - e.min_margin_percent) / constraints.margin_percent;
+      }
     }
     if (!std::isfinite(e.min_margin_percent)) e.min_margin_percent = 0.0;
     if (constraints.min_first_frequency_hz > 0.0) {
@@ -536,8 +545,10 @@ nlohmann::json Problem::to_json() const {
            {{"modes", k.modes},
             {"harmonics", k.harmonics},
             {"margin_percent", k.margin_percent},
-            {"band_rpm", {k.band_lo_rpm, k.band_hi_rpm}},
-            {"band_percent", k.band_percent},
+            {"band_rpm", k.band_follows_speed ? nlohmann::json(nullptr)
+                                              : nlohmann::json({k.band_lo_rpm, k.band_hi_rpm})},
+            {"band_percent",
+             k.band_follows_speed ? nlohmann::json(k.band_percent) : nlohmann::json(nullptr)},
             {"band_step_rpm", k.band_step_rpm},
             {"min_first_frequency_hz", k.min_first_frequency_hz},
             {"overspeed_rpm", k.overspeed_rpm},

@@ -57,9 +57,11 @@ struct Constraints {
   int harmonics = 6;                            ///< nP, n = 1..N (0: no margin constraint) [-]
   double margin_percent = 10.0;                 ///< required margin [%] (0: none)
   double band_lo_rpm = 0.0, band_hi_rpm = 0.0;  ///< operating band [rpm]
-  double band_percent = 0.0;   ///< if > 0: the band is rotor_speed_rpm -+ this [%] (follows a
-                               ///< rotor-speed variable)
-  double band_step_rpm = 1.0;  ///< speed step over the band [rpm]
+  /// Without band_rpm the band is rotor_speed_rpm -+ band_percent (so it follows a rotor-speed
+  /// variable; band_percent 0: the operating speed alone).
+  bool band_follows_speed = true;
+  double band_percent = 10.0;           ///< [%]
+  double band_step_rpm = 1.0;           ///< speed step over the band [rpm]
   double min_first_frequency_hz = 0.0;  ///< 0: none
   double overspeed_rpm = 0.0;           ///< 0: none
   double safety_factor = 0.0;           ///< root stress constraint (0: none)
@@ -131,7 +133,7 @@ class Problem {
   io::Case design_case(const std::vector<double>& x, int combination) const;
   /// The reference for the scaled objective (set by the search from the start design).
   double objective_reference = 1.0;
-  /// Band of a design [rpm] (follows rotor_speed_rpm when band_percent is set).
+  /// Band of a design [rpm] (follows rotor_speed_rpm unless band_rpm is given).
   std::pair<double, double> band(const io::Case& c) const;
 
   nlohmann::json to_json() const;

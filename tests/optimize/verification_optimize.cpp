@@ -281,6 +281,36 @@ TEST(MarginConstraint, BestDesignReanalysedFromItsConfigMeetsEveryConstraint) {
   EXPECT_LE(2.0 * smax, 214e6) << "6063-T6 yield 214 MPa over a safety factor 2";
 }
 
+TEST(RotorSpeed, LargestMarginBetweenTwoHarmonicsIsOneOverTwoNPlusOne) {
+  // The rotor speed as the variable, the band following it (band_percent 0: the speed alone),
+  // the smallest margin of mode 1 from 1P..6P maximized, no constraints. Between nP and (n+1)P
+  // the best speed puts the mode equally far from both, f / (n Omega) = 1 + m and
+  // f / ((n+1) Omega) = 1 - m, so m = 1 / (2n + 1) whatever f is, at Omega = f (2n + 1) /
+  // (2n (n+1)). With f_1 ~ 2.3 Hz the answer inside 45-70 rpm is n = 2: m = 20 % at ~57 rpm
+  // (70 rpm is on 2P, 45 rpm 9 % above 3P).
+  const std::string cfg = write_config(
+      "rotor_speed", blade_yaml(60.0,
+                                "optimize:\n"
+                                "  objective: min_margin\n"
+                                "  variables: {rotor.rotor_speed_rpm: [45, 70]}\n"
+                                "  constraints: {modes: 1, harmonics: 6, margin_percent: 0, "
+                                "band_percent: 0}\n"
+                                "  search: {global: direct-l, local: cobyla, max_evals: 80}\n"));
+  optimize::Problem p = optimize::load_problem(cfg);
+  const optimize::SearchResult r = optimize::run_search(p, nullptr, nullptr);
+  const optimize::Evaluation& best = r.best_evaluation();
+  EXPECT_EQ(best.margin_rpm, best.x[0]);  // the band is the design's own speed
+  // 1e-3 %: COBYLA on the kink of a max-min stops within its step tolerance (1e-6 of the range)
+  EXPECT_NEAR(best.min_margin_percent, 100.0 / 5.0, 1e-3);
+  EXPECT_REL_NEAR(best.x[0], 60.0 * best.f1_min_hz * 5.0 / 12.0, 1e-5,
+                  "the speed of equal margins from 2P and 3P, for the blade's own f_1 there");
+  // no better speed elsewhere: a scan of the same evaluation (0.5 rpm steps)
+  for (int i = 0; i <= 50; ++i) {
+    const double rpm = 45.0 + 0.5 * i;
+    EXPECT_LE(p.evaluate({rpm}, 0).min_margin_percent, best.min_margin_percent + 1e-9) << rpm;
+  }
+}
+
 TEST(Search, SameSeedSameHistoryOtherSeedOther) {
   const std::string search = "global: isres, local: none, max_evals: 40, seed: ";
   const auto run = [&](int seed) {
