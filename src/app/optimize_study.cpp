@@ -36,8 +36,9 @@ std::string limiting_constraint(const optimize::Problem& p, const optimize::Eval
          << format_number(k.min_first_frequency_hz) << " Hz required";
       break;
     case 2:
-      os << "first frequency " << format_number(e.f1_overspeed_hz) << " Hz at the overspeed "
-         << format_number(k.overspeed_rpm) << " rpm (gone to zero: divergence)";
+      os << "first frequency down to " << format_number(e.f1_overspeed_hz)
+         << " Hz on the way to the overspeed " << format_number(k.overspeed_rpm)
+         << " rpm (gone to zero: divergence)";
       break;
     default:
       os << "root stress " << format_number(e.root_stress_pa * 1e-6) << " MPa x safety factor "

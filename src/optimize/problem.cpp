@@ -467,11 +467,23 @@ Evaluation Problem::evaluate(const std::vector<double>& x, int combination) cons
       e.g[1] = 1.0 - e.f1_min_hz / constraints.min_first_frequency_hz;
     }
     if (constraints.overspeed_rpm > 0.0) {
+      // "up to the overspeed": the lowest first frequency at four speeds from the band's top to
+      // the overspeed (the solver keeps a divergent mode's real eigenvalue)
       modal::ModalSettings ms = c.modal.campbell.modal;
       ms.modes = 1;
       modal::SparseModalSolver solver(model);
-      const modal::ModalResult r = solver.solve(core::rpm_to_rad_s(constraints.overspeed_rpm), ms);
-      e.f1_overspeed_hz = r.modes.empty() ? 0.0 : r.modes.front().omega / core::two_pi;
+      e.f1_overspeed_hz = std::numeric_limits<double>::infinity();
+      for (int k = 1; k <= 4; ++k) {
+        const double rpm = hi + 0.25 * k * (std::max(hi, constraints.overspeed_rpm) - hi);
+        const modal::ModalResult r = solver.solve(core::rpm_to_rad_s(rpm), ms);
+        if (r.modes.empty())
+          throw core::NumericalError("no first mode at " + format_number(rpm) + " rpm");
+        // signed, so that the constraint is continuous through divergence: the frequency, or
+        // minus the growth rate of a divergent (real, positive) eigenvalue
+        const modal::Mode& m1 = r.modes.front();
+        const double f = m1.omega > 1e-9 * std::abs(m1.lambda) ? m1.omega : -m1.lambda.real();
+        e.f1_overspeed_hz = std::min(e.f1_overspeed_hz, f / core::two_pi);
+      }
       const double f1_lo = cr.tracked.front().omega.front() / core::two_pi;
       e.g[2] = 1e-3 - e.f1_overspeed_hz / f1_lo;
     }

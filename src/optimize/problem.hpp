@@ -22,8 +22,9 @@
 ///                   min |r| (zero at any crossing) it is continuous in the design, so a
 ///                   local search can climb out of a crossing;
 ///   min_frequency:  1 - min f_1 / f_target over the band;
-///   overspeed:      1e-3 - f_1(overspeed) / f_1(band start): the first mode has not gone to zero
-///                   (divergence under centrifugal softening);
+///   overspeed:      1e-3 - f_os / f_1(band start), f_os the lowest first frequency at four speeds
+///                   from the band's top to the overspeed: the first mode has not gone to zero
+///                   (divergence under centrifugal softening) up to the overspeed;
 ///   root_stress:    SF max|sigma_root| / allowable - 1, the static centrifugal stress at the hubs
 ///                   (elastic axis and trailing edge) at the highest speed (band end or overspeed).
 ///
@@ -96,7 +97,10 @@ struct Evaluation {
   double min_margin_percent = 0.0;           ///< smallest clearance c (see margin above) [%]
   int margin_mode = 0, margin_harmonic = 0;  ///< where it is
   double margin_rpm = 0.0;
-  double f1_min_hz = 0.0, f1_overspeed_hz = 0.0;
+  double f1_min_hz = 0.0;  ///< lowest first frequency over the band [Hz]
+  /// Lowest first frequency from the band's top to the overspeed [Hz]; negative where the mode
+  /// has diverged: minus its growth rate / 2 pi (continuous through the divergence).
+  double f1_overspeed_hz = 0.0;
   double root_stress_pa = 0.0;  ///< static centrifugal stress at the hubs, highest speed [Pa]
   double allowable_pa = 0.0;    ///< allowable stress (0: none known) [Pa]
   std::vector<double> g;  ///< normalized constraint values (<= 0 met), constraint_names() order

@@ -200,6 +200,37 @@ TEST(Choices, EachMaterialSearchedTheLightestChosen) {
   EXPECT_EQ(seen, std::vector<int>({1, 1, 1}));
 }
 
+TEST(OverspeedConstraint, DivergenceSpeedMeetsTheOverspeed) {
+  // On the straight blade the flatwise direction is radial, and the centrifugal field softens
+  // it by m Omega^2 without changing its mode shape: omega^2 = omega_0^2 - Omega^2 (the Coriolis
+  // coupling with the much stiffer edgewise motion vanishes at zero frequency), so the first mode
+  // diverges at Omega = omega_0. The lightest wall that does not diverge below 140 rpm has
+  // f_0 = 140 / 60 Hz by the Euler-Bernoulli closed form.
+  const double f_target = 140.0 / 60.0;
+  const double t_exact =
+      bisect([&](double t) { return euler_bernoulli_f1(t) - f_target; }, 0.002, 0.007);
+  const std::string cfg = write_config(
+      "overspeed", blade_yaml(0.0,
+                              "optimize:\n"
+                              "  objective: mass\n"
+                              "  variables: {section.wall_thickness_m: [0.002, 0.007]}\n"
+                              "  constraints: {modes: 1, harmonics: 0, band_rpm: [0, 0], "
+                              "overspeed_rpm: 140}\n"
+                              "  search: {global: none, local: cobyla, max_evals: 100, "
+                              "xtol: 1e-10}\n"));
+  optimize::Problem p = optimize::load_problem(cfg);
+  const optimize::SearchResult r = optimize::run_search(p, nullptr, nullptr);
+  ASSERT_TRUE(r.feasible);
+  const optimize::Evaluation& best = r.best_evaluation();
+  std::cout << "wall " << best.x[0] * 1e3 << " mm vs closed form " << t_exact * 1e3
+            << " mm; f1 at 140 rpm " << best.f1_overspeed_hz << " Hz\n";
+  // 0.5 %: as for the target-frequency test (the constraint's floor, f_1(140 rpm) >= 1e-3 f_1(0),
+  // moves f_0 by ~ (1e-3)^2 / 2 relative: nothing at this tolerance). Measured: 1.4e-5.
+  EXPECT_REL_NEAR(best.x[0], t_exact, 0.005, "issue 5's tolerance on the optimum wall");
+  // just thinner diverges: the constraint is what sets the wall
+  EXPECT_GT(p.evaluate({0.99 * best.x[0]}, 0).g[2], 0.0);
+}
+
 /// At 55-65 rpm the blade's first (flatwise) mode sits just above 2P; a thin wall (more of the
 /// mass non-structural) brings it down onto 2P, so the lightest blade is the one whose margin
 /// from 2P is exactly the required 4 % (the most the 7 mm upper bound gives is 4.8 %).

@@ -48,13 +48,14 @@ for m in range(1, k["modes"] + 1):
 # 1e-6 %: COBYLA's constraint tolerance (1e-9 on the normalized margin)
 assert worst[0] >= k["margin_percent"] - 1e-6, worst
 assert abs(worst[0] - s["min_margin_percent"]) < 1e-6 * max(1.0, worst[0]), (worst, s["min_margin_percent"])
-f1_over = freq[1][float(k["overspeed_rpm"])]
-assert f1_over > 0.1, f1_over
+# the first frequency has not gone to zero anywhere from the band to the overspeed
+f1_over = min(f for w, f in freq[1].items() if hi <= w <= k["overspeed_rpm"])
+assert max(freq[1]) >= k["overspeed_rpm"] and f1_over > 0.1, f1_over
 evals = sum(1 for _ in open(sys.argv[3])) - 1
 assert evals == s["evaluations"] <= s["problem"]["search"]["max_evals"], (evals, s["evaluations"])
 for v in csv.DictReader(open(sys.argv[4])):
     assert 0.0 < float(v["cp"]) < 0.6 and float(v["root_te_vibratory_stress_pa"]) > 0, v
 print(f"ok: {s['evaluations']} evaluations, objective {s['objective']:.4g}, re-analysed min "
       f"margin {worst[0]:.4f} % (mode {worst[1][0]} vs {worst[1][1]}P at {worst[1][2]:.0f} rpm), "
-      f"f1 at overspeed {f1_over:.3f} Hz")
+      f"lowest f1 up to the overspeed {f1_over:.3f} Hz")
 PY
