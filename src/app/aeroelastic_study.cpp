@@ -555,13 +555,7 @@ void write_aeroelastic_study(const io::Case& c, const beam::BeamModel& model,
       }
       gp << "e\n";
     }
-    for (const auto& gp : scripts) {
-      std::string err;
-      if (!io::run_gnuplot(gp, &err)) {
-        log << "vawt-transient: warning: plotting " << gp.substr(gp.find_last_of('/') + 1)
-            << " failed (is gnuplot installed?): " << err << '\n';
-      }
-    }
+    io::run_gnuplot_scripts(scripts, "vawt-transient", log);
   }
 }
 

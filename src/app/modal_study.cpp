@@ -297,13 +297,7 @@ void write_modal_study(const io::Case& c, const ModalStudy& s, io::Staging& out,
     const std::string modes_gp = out.file("modes.gp");
     out.file("modes.png");
     plot_modes(c, s, modes_gp, "modes.png");
-    for (const std::string& gp : {campbell_gp, modes_gp}) {
-      std::string err;
-      if (!io::run_gnuplot(gp, &err)) {
-        log << "vawt-modal: warning: plotting " << gp.substr(gp.find_last_of('/') + 1)
-            << " failed (is gnuplot installed?): " << err << '\n';
-      }
-    }
+    io::run_gnuplot_scripts({campbell_gp, modes_gp}, "vawt-modal", log);
   }
 }
 

@@ -321,13 +321,7 @@ void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vec
       out.file("power_curve.png");
       plot_power_curve(c, runs, scripts.back());
     }
-    for (const auto& gp : scripts) {
-      std::string err;
-      if (!io::run_gnuplot(gp, &err)) {
-        log << "vawt-transient: warning: plotting " << gp.substr(gp.find_last_of('/') + 1)
-            << " failed (is gnuplot installed?): " << err << '\n';
-      }
-    }
+    io::run_gnuplot_scripts(scripts, "vawt-transient", log);
   }
 }
 

@@ -86,4 +86,15 @@ bool run_gnuplot(const std::string& script_path, std::string* log) {
   return rc == 0;
 }
 
+void run_gnuplot_scripts(const std::vector<std::string>& scripts, const std::string& tool,
+                         std::ostream& log) {
+  for (const std::string& gp : scripts) {
+    std::string err;
+    if (!run_gnuplot(gp, &err)) {
+      log << tool << ": warning: plotting " << fs::path(gp).filename().string()
+          << " failed (is gnuplot installed?): " << err << '\n';
+    }
+  }
+}
+
 }  // namespace vawt::io

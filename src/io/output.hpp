@@ -13,6 +13,7 @@
 ///   out.commit();
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -66,5 +67,9 @@ void write_json(const std::string& path, const nlohmann::json& j);
 /// false (and leaves the decision to the caller) if gnuplot is missing or fails. `log` receives
 /// gnuplot's stderr.
 bool run_gnuplot(const std::string& script_path, std::string* log = nullptr);
+/// Runs each script; a failure is a warning on `log` ("TOOL: warning: plotting X failed ..."),
+/// never an error: the numbers are already written.
+void run_gnuplot_scripts(const std::vector<std::string>& scripts, const std::string& tool,
+                         std::ostream& log);
 
 }  // namespace vawt::io
