@@ -1,0 +1,132 @@
+#!/usr/bin/env python3
+"""Compares a tree of tool outputs with the reference tree (scripts/regression).
+
+--mode exact:     text files byte for byte, JSON equal after dropping timing fields;
+--mode tolerance: the same tokens, numbers within a relative 1e-9 (absolute 1e-12).
+Paths of the checkout and of the data folder are replaced by placeholders first, so that a clone
+in another folder compares equal. Exit status 0 when every file matches, 1 otherwise.
+"""
+import argparse
+import json
+import math
+import os
+import re
+import sys
+
+# JSON keys whose values are wall times, rates or counts of work that depend on the machine.
+TIMING_KEYS = re.compile(r"(^|_)(seconds|time_s|run_time_s|structure_time_s|interactions_per_s)$|^seconds_|^timing$")
+REL, ABS = 1e-9, 1e-12
+NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+
+
+STAGING = re.compile(r"[^\s'\"]*/\.staging-\d+/")
+
+
+def normalize(text, subs):
+    for old, new in subs:
+        text = text.replace(old, new)
+    # gnuplot scripts name the staging folder they were written in
+    return STAGING.sub("<staging>/", text)
+
+
+def strip_timing(node):
+    if isinstance(node, dict):
+        return {k: strip_timing(v) for k, v in node.items() if not TIMING_KEYS.search(k)}
+    if isinstance(node, list):
+        return [strip_timing(v) for v in node]
+    return node
+
+
+def close(a, b):
+    return a == b or abs(a - b) <= max(ABS, REL * max(abs(a), abs(b)))
+
+
+def json_diff(a, b, path, exact):
+    if isinstance(a, dict) and isinstance(b, dict):
+        if set(a) != set(b):
+            return f"{path}: keys differ: {sorted(set(a) ^ set(b))}"
+        for k in a:
+            d = json_diff(a[k], b[k], f"{path}.{k}", exact)
+            if d:
+                return d
+        return None
+    if isinstance(a, list) and isinstance(b, list):
+        if len(a) != len(b):
+            return f"{path}: {len(a)} vs {len(b)} entries"
+        for i, (x, y) in enumerate(zip(a, b)):
+            d = json_diff(x, y, f"{path}[{i}]", exact)
+            if d:
+                return d
+        return None
+    num = (int, float)
+    if isinstance(a, num) and isinstance(b, num) and not isinstance(a, bool) and not isinstance(b, bool):
+        if a == b or (not exact and close(float(a), float(b))):
+            return None
+        if isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b):
+            return None
+        return f"{path}: {a!r} vs {b!r}"
+    return None if a == b else f"{path}: {a!r} vs {b!r}"
+
+
+def text_diff(a, b, exact):
+    if a == b:
+        return None
+    la, lb = a.splitlines(), b.splitlines()
+    if len(la) != len(lb):
+        return f"{len(la)} vs {len(lb)} lines"
+    for n, (x, y) in enumerate(zip(la, lb), 1):
+        if x == y:
+            continue
+        if exact:
+            return f"line {n}: {x[:120]!r} vs {y[:120]!r}"
+        tx, ty = NUMBER.split(x), NUMBER.split(y)
+        nx, ny = NUMBER.findall(x), NUMBER.findall(y)
+        if tx != ty or len(nx) != len(ny):
+            return f"line {n}: {x[:120]!r} vs {y[:120]!r}"
+        for u, v in zip(nx, ny):
+            if not close(float(u), float(v)):
+                return f"line {n}: {u} vs {v}"
+    return None
+
+
+def files(tree):
+    out = set()
+    for d, _, names in os.walk(tree):
+        for f in names:
+            out.add(os.path.relpath(os.path.join(d, f), tree))
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--mode", choices=["exact", "tolerance"], default="tolerance")
+    ap.add_argument("--sub", action="append", default=[], help="OLD=NEW replaced before comparing")
+    ap.add_argument("reference")
+    ap.add_argument("output")
+    a = ap.parse_args()
+    subs = [tuple(s.split("=", 1)) for s in a.sub]
+    exact = a.mode == "exact"
+    ref, out = files(a.reference), files(a.output)
+    problems = []
+    for f in sorted(ref - out):
+        problems.append(f"{f}: missing from the new outputs")
+    for f in sorted(out - ref):
+        problems.append(f"{f}: not in the reference")
+    for f in sorted(ref & out):
+        x = normalize(open(os.path.join(a.reference, f), encoding="utf-8").read(), subs)
+        y = normalize(open(os.path.join(a.output, f), encoding="utf-8").read(), subs)
+        if f.endswith(".json"):
+            d = json_diff(strip_timing(json.loads(x)), strip_timing(json.loads(y)), f, exact)
+        else:
+            d = text_diff(x, y, exact)
+        if d:
+            problems.append(f"{f}: {d}")
+    compared = len(ref & out)
+    for p in problems:
+        print("regression: DIFF", p)
+    print(f"regression: {compared} files compared ({a.mode}), {len(problems)} differ")
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
