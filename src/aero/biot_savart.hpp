@@ -12,11 +12,15 @@
 /// h >> rc (relative difference ~ rc^4 / (2 h^4)). A point at an end of the filament gets zero.
 ///
 /// Layout: filaments are stored as structure of arrays (start point, r0, Gamma/(4 pi),
-/// rc^2 |r0|^2) so that the inner loop over filaments vectorizes; targets are independent and are
-/// spread over OpenMP threads with a static schedule, each target's sum taken in the same order
-/// whatever the thread count (results do not depend on it, bit for bit). The target loop is
+/// rc^2 |r0|^2) so that the inner loop over filaments vectorizes. Targets are independent: they
+/// are cut into chunks of 64 consecutive targets, handed to the OpenMP threads with a dynamic
+/// schedule (schedule(dynamic, 1): a thread that finishes a chunk takes the next one, so which
+/// thread sums which target varies from run to run). Results still do not depend on the thread
+/// count or the schedule, bit for bit: each target's sum is computed whole by one thread, over
+/// the filaments in their stored order (the same SIMD partial sums and the same final reduction
+/// for every target), and only added to that target's own column of u. The target loop is
 /// compiled for AVX-512 and AVX2 besides the baseline and the widest the CPU has is chosen at load
-/// time.
+/// time (so another CPU may round differently; the same CPU always gives the same bits).
 ///
 /// Usage:
 ///   vawt::aero::FilamentSet f;

@@ -1,0 +1,75 @@
+#pragma once
+/// \file
+/// The far-field velocity sum of the free-vortex model behind one interface, so that an
+/// accelerated Biot-Savart sum (a tree code, a fast multipole method) can replace the direct one
+/// without touching the model.
+///
+/// Each step the model collects the filaments of the older wake (every wake row's spanwise and
+/// trailing filaments, not the bound ring of the current step, which aero/circulation.hpp solves
+/// for) as a FilamentSet (aero/biot_savart.hpp: start points, r0, Gamma, core radius) and calls
+/// build() once; add_velocities() then adds the induced velocity
+///     u(P) = sum over filaments of u_reg(P; A, B, Gamma, rc)        (SPEC.md §3 eq. 3.13)
+/// at the blade's load points and at every wake node. Inertial frame <i, j, k>, positions [m],
+/// velocities [m/s].
+///
+/// Contract for an implementation: build() may keep a copy or a structure derived from the
+/// filaments (the model reuses its FilamentSet); add_velocities() is const and called from one
+/// thread, using up to `threads` OpenMP threads itself; it adds into u (never overwrites) and
+/// returns the filament-point interactions it evaluated (for an approximate sum, the pair
+/// interactions plus the expansions' evaluations: a work count for the benchmarks). An
+/// approximation must say its error bound in its header; the model's results are then not
+/// bit-identical to DirectSum's.
+///
+/// DirectSum is the exact sum, each target's sum taken in filament order whatever the thread
+/// count (results independent of it, bit for bit). VortexModel owns one by default.
+///
+/// Usage:
+///   auto far = std::make_unique<vawt::aero::DirectSum>();
+///   far->build(filaments);
+///   far->add_velocities(x, y, z, n, u, threads);
+///   vawt::aero::VortexModel model(params, op, std::move(far));
+#include <Eigen/Core>
+#include <cstddef>
+#include <memory>
+
+#include "aero/biot_savart.hpp"
+
+namespace vawt::aero {
+
+class FarField {
+ public:
+  virtual ~FarField() = default;
+  /// Takes this step's far-wake filaments (replacing the previous step's).
+  virtual void build(const FilamentSet& filaments) = 0;
+  /// Adds the induced velocity at n targets (x, y, z arrays [m]) into u (3 x n [m/s], a column
+  /// per target) with `threads` OpenMP threads (0: default); returns the interactions evaluated.
+  virtual double add_velocities(const double* x, const double* y, const double* z, std::size_t n,
+                                Eigen::Matrix3Xd& u, int threads) const = 0;
+  /// Filaments held.
+  virtual std::size_t size() const = 0;
+  /// A copy of this far field, filaments included (VortexModel is copyable).
+  virtual std::unique_ptr<FarField> clone() const = 0;
+
+ protected:
+  FarField() = default;
+  FarField(const FarField&) = default;
+  FarField& operator=(const FarField&) = default;
+};
+
+/// The direct O(targets x filaments) sum of FilamentSet::add_velocities.
+class DirectSum final : public FarField {
+ public:
+  void build(const FilamentSet& filaments) override { filaments_ = filaments; }
+  double add_velocities(const double* x, const double* y, const double* z, std::size_t n,
+                        Eigen::Matrix3Xd& u, int threads) const override {
+    return filaments_.add_velocities(x, y, z, n, u, threads);
+  }
+  std::size_t size() const override { return filaments_.size(); }
+  std::unique_ptr<FarField> clone() const override { return std::make_unique<DirectSum>(*this); }
+  const FilamentSet& filaments() const { return filaments_; }
+
+ private:
+  FilamentSet filaments_;
+};
+
+}  // namespace vawt::aero

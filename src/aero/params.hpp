@@ -1,0 +1,70 @@
+#pragma once
+/// \file
+/// The fixed inputs of the free-vortex model (SPEC.md §3): the rotor's aerodynamic description
+/// (AeroParams), the operating point it runs at (OperatingPoint, shared with every engine through
+/// core/operating_point.hpp) and the two choices of the discretization (NearWake, VelocityPoint).
+/// Plain data, set up once by the driver (io builds AeroParams from a config) and never changed by
+/// the model.
+///
+/// Units SI; frames: the inertial frame <i, j, k> of SPEC.md §1 (i downwind, j up the rotor axis,
+/// origin at the bottom hub); the blade path is given in the meridional plane (r, z) of the
+/// rotating frame and turned to azimuth theta_B = 2 pi (BN - 1)/NB + Omega t (thesis eq. 3.2).
+///
+/// Ownership: AeroParams shares the blade path and the airfoil table (immutable, safe to share
+/// between models and threads); the caller keeps nothing else alive.
+///
+/// Usage:
+///   vawt::aero::AeroParams p;
+///   p.path = vawt::geometry::make_sandia_path({8.365, 5.64, 6.21});
+///   p.airfoil = std::make_shared<vawt::aero::AirfoilTable>(vawt::aero::load_airfoil(file));
+///   vawt::aero::OperatingPoint op{omega, wind_speed, vawt::core::time_step(omega, 40)};
+#include <memory>
+
+#include "core/operating_point.hpp"
+#include "geometry/blade_path.hpp"
+
+namespace vawt::aero {
+
+class AirfoilTable;
+
+/// How the newest shed filaments (which depend on the current Gamma_B) are treated:
+/// kIterate solves Gamma_B = G(Gamma_B) within the step by Newton's method (aero/circulation.hpp);
+/// kLagged takes the bound ring at the previous step's Gamma_B (one explicit pass).
+enum class NearWake { kIterate, kLagged };
+
+/// Where an element's relative velocity is taken: the mean of its two end nodes (VDART3, thesis
+/// eq. 3.3), or its midpoint on the bound line (the discrete lifting line's collocation point).
+/// At the ends, each node sits on the axis of the trailing filaments it sheds, which therefore
+/// induce nothing there: near a blade tip the mean misses most of the tip vortex's downwash and
+/// the lift converges slowly with NE (an AR-8 wing's lift slope is 6 % high at 24 elements). At
+/// the midpoint the scheme converges to Prandtl's lifting line at second order.
+enum class VelocityPoint { kMidpoint, kElementEnds };
+
+/// The rotor as the aerodynamics sees it, fixed after setup.
+struct AeroParams {
+  geometry::BladePathPtr path;  ///< quarter-chord line of each blade, meridional plane (r, z) [m]
+  int blades = 2;               ///< NB [-]
+  int elements = 23;            ///< NE per blade [-]
+  double chord = 0.61;          ///< C [m]
+  double pitch = 0.0;           ///< blade preset pitch, chord turned about s toward n [rad]
+  std::shared_ptr<const AirfoilTable> airfoil;  ///< CL, CD (alpha, Re) table, shared, immutable
+  bool fixed_reynolds = false;                  ///< VDART3's single-Re mode
+  double reynolds = 3e5;                        ///< the Re used in fixed mode [-]
+  bool clamp_reynolds = true;               ///< outside the table's Re range: clamp (true) or fail
+  double air_density = 1.225;               ///< rho [kg/m^3]
+  double kinematic_viscosity = 1.4607e-5;   ///< nu [m^2/s], ISA sea level (mu 1.7894e-5, rho 1.225)
+  double core_radius = 0.0;                 ///< rc0 [m]; 0: 5 % of the chord
+  double core_growth_delta = 100;           ///< eddy-viscosity factor delta of the core growth [-]
+  NearWake near_wake = NearWake::kIterate;  ///< near-wake treatment
+  VelocityPoint velocity_point = VelocityPoint::kMidpoint;  ///< where UR is taken
+  int iterations = 20;                 ///< Newton iterations at most (kIterate) [-]
+  double iteration_tolerance = 1e-10;  ///< stop when max |Gamma - G(Gamma)| < tol max |G| [-]
+  int threads = 0;                     ///< OpenMP threads (0: default) [-]
+};
+
+/// Rotor speed Omega [rad/s] about +j, free stream U_inf(height) along +i [m/s], time step [s]
+/// (core/operating_point.hpp). The model reads op.wind.reference_speed() for the force
+/// parameters F+ and op.wind.speed_at(y) for the free stream at a point of height y.
+using OperatingPoint = core::OperatingPoint;
+
+}  // namespace vawt::aero
