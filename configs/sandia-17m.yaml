@@ -13,7 +13,8 @@
 #             edgewise_stiffness_factor (multiplies the shell's EI_edgewise)
 #   targets:  w1/W = 1.81 and w2/W = 2.73 at 50.6 rpm, Coriolis off, x_alpha = 0 (thesis Fig. 2.6),
 #             368 linear elements
-#   method:   Newton with a finite-difference Jacobian, scripts/calibrate-sandia-17m
+#   method:   Newton with a finite-difference Jacobian (scripts/calibration/calibrate_17m.cpp;
+#             run: build-ci/scripts/calibration/calibrate_17m configs/sandia-17m.yaml)
 #   result:   nonstructural_mass_kg_m = 31.234719, edgewise_stiffness_factor = 1.123659
 #             (residuals < 1e-10; blade mass 47.7 kg/m, 1167 kg per blade)
 # The thesis's case has the mass centre and neutral axis on the elastic axis (x_alpha = 0, and

@@ -3,10 +3,10 @@ target_include_directories(vawt_cli INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common
 target_link_libraries(vawt_cli INTERFACE CLI11::CLI11)
 
 add_executable(vawt-modal vawt-modal/main.cpp)
-target_link_libraries(vawt-modal PRIVATE vawt::app vawt_cli vawt::warnings)
+target_link_libraries(vawt-modal PRIVATE vawt::drivers vawt_cli vawt::warnings)
 
 add_executable(vawt-transient vawt-transient/main.cpp)
-target_link_libraries(vawt-transient PRIVATE vawt::app vawt_cli vawt::warnings)
+target_link_libraries(vawt-transient PRIVATE vawt::drivers vawt_cli vawt::warnings)
 
 add_executable(vawt-optimize vawt-optimize/main.cpp)
-target_link_libraries(vawt-optimize PRIVATE vawt::app vawt_cli vawt::warnings)
+target_link_libraries(vawt-optimize PRIVATE vawt::drivers vawt_cli vawt::warnings)

@@ -4,5 +4,5 @@ target_link_libraries(bench_modal PRIVATE vawt::io vawt::warnings)
 target_compile_definitions(bench_modal PRIVATE VAWT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(bench_wake bench_wake.cpp)
-target_link_libraries(bench_wake PRIVATE vawt::app vawt::warnings)
+target_link_libraries(bench_wake PRIVATE vawt::drivers vawt::warnings)
 target_compile_definitions(bench_wake PRIVATE VAWT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

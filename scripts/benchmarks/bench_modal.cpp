@@ -30,9 +30,8 @@ int main(int argc, char** argv) {
   io::Case c = io::load_case(std::string(VAWT_SOURCE_DIR) + "/configs/sandia-17m.yaml");
   const beam::BeamModel model = beam::build_beam_model(c.path, c.sections, c.beam);
   modal::CampbellSettings cs;
-  cs.rpm_min = 0;
-  cs.rpm_max = 120;
-  cs.rpm_step = 1;
+  for (double r : modal::sweep_speeds(0, 120, 1))
+    cs.rotor_speeds.push_back(core::rpm_to_rad_s(r));
   cs.modal.modes = 10;
   cs.modal.coriolis = true;
   std::printf("Campbell sweep: %d elements, %zu speeds, %d modes (+%d tracking), Coriolis on\n",

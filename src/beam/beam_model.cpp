@@ -394,9 +394,14 @@ Eigen::MatrixXd condensed_stiffness_dense(const BeamModel& model, const SparseMa
   return 0.5 * (K + K.transpose());
 }
 
+double axial_strain(const section::SectionProperties& p, double tau, double M1, double M2, double x,
+                    double y) {
+  return tau / p.EA - M1 * x / p.EI_edge + M2 * y / p.EI_flat;
+}
+
 double axial_stress(const section::SectionProperties& p, double tau, double M1, double M2, double x,
                     double y) {
-  return p.youngs_modulus * (tau / p.EA - M1 * x / p.EI_edge + M2 * y / p.EI_flat);
+  return p.youngs_modulus * axial_strain(p, tau, M1, M2, x, y);
 }
 
 }  // namespace vawt::beam

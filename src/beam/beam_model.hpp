@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "beam/params.hpp"
 #include "geometry/blade_path.hpp"
 #include "section/properties.hpp"
 
@@ -38,22 +39,6 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 /// Component indices inside a node's 6-vector.
 enum Dof : int { kU = 0, kChi1 = 1, kV = 2, kChi2 = 3, kW = 4, kAlpha = 5 };
 enum Force : int { kQ1 = 0, kM1 = 1, kQ2 = 2, kM2 = 3, kTau = 4, kM3 = 5 };
-
-/// How the pre-tension tau0 of the K_DD term is obtained.
-enum class TensionModel {
-  kAuto,        ///< closed form for an exact troposkien of uniform section, else static
-  kClosedForm,  ///< troposkien closed form (eqs. 2.5, 2.6); only for exact troposkien paths
-  kStatic,      ///< tau of the linear static solution under the steady centrifugal load f_ss
-};
-
-struct BeamOptions {
-  int elements = 368;  ///< number of linear elements along the blade [-]
-  TensionModel tension = TensionModel::kAuto;
-  bool mass_offset = true;        ///< keep the x_alpha terms (false: x_alpha = 0 everywhere)
-  bool thesis_inertia44 = false;  ///< M(4,4) = (1 - lambda^2) b^2 r_a^2 and K_D(4,4) = -b^2 x_a^2
-                                  ///< as printed (default: (1 - lambda) b^2 r_a^2 and 0; SPEC §2.4)
-  int gauss_points = 3;  ///< quadrature points per element [-]
-};
 
 struct BeamModel {
   geometry::BladePathPtr path;
@@ -91,12 +76,6 @@ struct BeamModel {
 BeamModel build_beam_model(geometry::BladePathPtr path, section::SectionTable sections,
                            const BeamOptions& options);
 
-/// Which Omega-dependent terms enter the stiffness.
-struct StiffnessTerms {
-  bool softening = true;   ///< K_D (centrifugal softening)
-  bool stiffening = true;  ///< K_DD (tension stiffening)
-};
-
 /// K_D + K_DD at rotor speed omega [rad/s] for the selected terms (sparse, nD x nD).
 SparseMatrix rotating_stiffness(const BeamModel& model, double omega, const StiffnessTerms& terms);
 
@@ -121,8 +100,11 @@ StaticSolution solve_static(const BeamModel& model, double omega, const Stiffnes
 /// the dense eigen solver; O(n^3), small meshes only).
 Eigen::MatrixXd condensed_stiffness_dense(const BeamModel& model, const SparseMatrix& Kd);
 
-/// Axial stress at a section point (y e1 + x e2) from the generalized forces (eq. 4.13):
-/// sigma = E (tau/EA - M1 x / EI_edge + M2 y / EI_flat) [Pa].
+/// Axial strain at a section point (y e1 + x e2, x along the chord from the elastic axis) from the
+/// generalized forces (thesis eq. 4.13): eps = tau/EA - M1 x / EI_edge + M2 y / EI_flat [-].
+double axial_strain(const section::SectionProperties& p, double tau, double M1, double M2, double x,
+                    double y);
+/// The same as a stress, sigma = E eps [Pa] (E the section's youngs_modulus).
 double axial_stress(const section::SectionProperties& p, double tau, double M1, double M2, double x,
                     double y);
 

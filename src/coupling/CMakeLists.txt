@@ -1,1 +1,1 @@
-vawt_module(coupling SOURCES kinematics.cpp aeroelastic.cpp DEPS vawt::aero vawt::modal)
+vawt_module(coupling SOURCES kinematics.cpp aeroelastic.cpp DEPS vawt::aero vawt::beam)

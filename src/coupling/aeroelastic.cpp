@@ -6,7 +6,6 @@
 
 #include "core/error.hpp"
 #include "core/units.hpp"
-#include "modal/eigen_solver.hpp"
 
 namespace vawt::coupling {
 
@@ -28,20 +27,14 @@ AeroelasticSimulation::AeroelasticSimulation(const beam::BeamModel& model, aero:
   if (std::abs(vortex_.params().path->length() - model.length()) > 1e-9 * model.length()) {
     throw core::InputError("aero/structure", "", "the same blade path for both");
   }
-  // Stiffness-proportional damping at the reference mode.
+  // Stiffness-proportional damping at the reference frequency.
   if (settings.damping_ratio > 0.0) {
-    modal::ModalSettings ms;
-    ms.modes = settings.damping_mode;
-    ms.coriolis = settings.coriolis;
-    ms.terms = settings.terms;
-    modal::SparseModalSolver solver(model);
-    const modal::ModalResult r = solver.solve(op.omega, ms);
-    if (static_cast<int>(r.modes.size()) < settings.damping_mode) {
-      throw NumericalError("aeroelastic damping: the " + std::to_string(settings.damping_mode) +
-                           "th natural frequency did not converge");
+    if (!(settings.damping_reference_frequency > 0.0)) {
+      throw core::InputError("damping reference frequency",
+                             format_number(settings.damping_reference_frequency),
+                             "a positive frequency in rad/s for a damping ratio > 0");
     }
-    omega_ref_ = r.modes.back().omega;
-    beta_ = beam::stiffness_damping(settings.damping_ratio, omega_ref_);
+    beta_ = beam::stiffness_damping(settings.damping_ratio, settings.damping_reference_frequency);
   }
   beam::NewmarkSettings ns;
   ns.omega = op.omega;

@@ -11,7 +11,8 @@
 ///     nodal loads; the steady centrifugal load Omega^2 f_ss is added;
 ///  3. each blade's structure advances `substeps` Newmark steps with that load held (one
 ///     factorization for the whole run, beam/newmark.hpp), damping beta K with beta = 2 zeta /
-///     omega_k at the k-th natural frequency (5 % at the 10th by default);
+///     omega_ref (the driver gives omega_ref: by default the 10th natural frequency at the
+///     rotor speed, for 5 % there);
 ///  4. the aerodynamic centres' positions, velocities and chord directions follow from the
 ///     structural state (coupling/kinematics.hpp) for the next step.
 /// Every blade carries its own structural state. A NaN or a runaway displacement stops the run
@@ -28,27 +29,9 @@
 #include "beam/beam_model.hpp"
 #include "beam/newmark.hpp"
 #include "coupling/kinematics.hpp"
+#include "coupling/params.hpp"
 
 namespace vawt::coupling {
-
-/// Where the structure starts.
-enum class InitialState {
-  kStatic,  ///< at rest in the static centrifugal solution (the rotor at speed before the wind)
-  kZero,    ///< undeflected, the full centrifugal load applied at t = 0 (the thesis's start)
-};
-
-struct CouplingSettings {
-  InitialState initial = InitialState::kStatic;
-  int substeps = 10;              ///< structural steps per aerodynamic step [-]
-  double damping_ratio = 0.05;    ///< zeta of the stiffness-proportional damping [-]
-  int damping_mode = 10;          ///< its reference mode [-]
-  bool coriolis = true;           ///< C in the structure
-  beam::StiffnessTerms terms;     ///< K_D, K_DD
-  bool aero_loads = true;         ///< false: centrifugal load only (tests)
-  bool feedback = true;           ///< structure -> aerodynamics (false: rigid-blade aerodynamics)
-  double runaway_fraction = 0.1;  ///< stop when a translation exceeds this fraction of the blade
-                                  ///< length [-]
-};
 
 /// Internal state of one blade section (interpolated at arc length s).
 struct SectionResult {
@@ -74,8 +57,8 @@ class AeroelasticSimulation {
   const std::vector<beam::NewmarkState>& states() const { return states_; }
   /// Wall time spent outside the wake model: loads, Newmark substeps, deflection feedback [s].
   double structure_seconds() const { return structure_seconds_; }
-  double damping_beta() const { return beta_; }              ///< [s]
-  double reference_frequency() const { return omega_ref_; }  ///< omega_k used for beta [rad/s]
+  double damping_beta() const { return beta_; }                                         ///< [s]
+  double reference_frequency() const { return settings_.damping_reference_frequency; }  ///< [rad/s]
   /// Section state of blade b at arc length s (linear between FEM nodes).
   SectionResult section(int blade, double s) const;
   /// Generalized forces at FEM node i of blade b (yF), [N, N m].
@@ -92,7 +75,7 @@ class AeroelasticSimulation {
   aero::VortexModel vortex_;
   aero::OperatingPoint op_;
   CouplingSettings settings_;
-  double beta_ = 0.0, omega_ref_ = 0.0;
+  double beta_ = 0.0;
   double structure_seconds_ = 0.0;
   std::unique_ptr<beam::NewmarkIntegrator> newmark_;
   std::vector<beam::NewmarkState> states_;

@@ -1,4 +1,4 @@
-#include "app/aeroelastic_study.hpp"
+#include "drivers/aeroelastic_study.hpp"
 
 #include <fftw3.h>
 
@@ -9,76 +9,58 @@
 #include <ostream>
 #include <sstream>
 
-#include "app/progress.hpp"
 #include "core/error.hpp"
 #include "core/frames.hpp"
 #include "core/units.hpp"
+#include "drivers/progress.hpp"
+#include "drivers/setup.hpp"
+#include "io/vtk.hpp"
+#include "post/spectrum.hpp"
 
-namespace vawt::app {
+namespace vawt::drivers {
 
 using core::format_number;
 using core::InputError;
 
 AeroelasticSettings aeroelastic_settings(const io::Case& c) {
-  if (!c.has_section) {
-    throw InputError(c.config_path + ": section", "",
-                     "the blade's section for the aeroelastic run (or pass --rigid)");
-  }
+  io::validate_transient(c, true);
   AeroelasticSettings s;
   s.run = rigid_settings(c);
-  s.coupling.substeps = c.transient.substeps;
-  s.coupling.damping_ratio = c.transient.damping_ratio;
-  s.coupling.damping_mode = c.transient.damping_mode;
+  s.coupling = c.transient.coupling;
+  s.damping_mode = c.transient.damping_mode;
   s.stress_azimuths_deg = c.transient.stress_azimuths_deg;
   s.transient_revs = c.transient.transient_revs;
-  s.coupling.initial =
-      c.transient.start_static ? coupling::InitialState::kStatic : coupling::InitialState::kZero;
   return s;
-}
-
-std::vector<std::pair<double, double>> amplitude_spectrum(const std::vector<double>& x, double dt) {
-  const int n = static_cast<int>(x.size());
-  std::vector<std::pair<double, double>> out;
-  if (n < 2) return out;
-  std::vector<double> in(x);
-  std::vector<fftw_complex> X(static_cast<std::size_t>(n / 2 + 1));
-  fftw_plan plan = fftw_plan_dft_r2c_1d(n, in.data(), X.data(), FFTW_ESTIMATE);
-  fftw_execute(plan);
-  fftw_destroy_plan(plan);
-  for (int k = 0; k <= n / 2; ++k) {
-    const double mag =
-        std::hypot(X[static_cast<std::size_t>(k)][0], X[static_cast<std::size_t>(k)][1]);
-    const bool edge = k == 0 || (n % 2 == 0 && k == n / 2);
-    out.emplace_back(k / (n * dt), (edge ? 1.0 : 2.0) * mag / n);
-  }
-  return out;
 }
 
 namespace {
 
-double strain_at(const section::SectionProperties& p, double tau, double m1, double m2, double x,
-                 double y) {
-  return tau / p.EA - m1 * x / p.EI_edge + m2 * y / p.EI_flat;
+/// Axial stress from the generalized forces at a section point (x along e2) [Pa].
+double stress_at(const section::SectionProperties& p, const coupling::Vec6& f, double x) {
+  return beam::axial_stress(p, f(beam::kTau), f(beam::kM1), f(beam::kM2), x, 0.0);
 }
 
 }  // namespace
 
 AeroelasticRun run_aeroelastic(const beam::BeamModel& model, const AeroelasticSettings& s,
-                               double wind_speed, io::Staging* out, const std::atomic<bool>* stop) {
+                               const core::OperatingPoint& op, io::Staging* out,
+                               const std::atomic<bool>* stop) {
   const RigidSettings& rs = s.run;
-  if (!(rs.omega > 0.0)) {
-    throw InputError("rotor.rotor_speed_rpm", "0", "a rotating rotor for the aeroelastic run");
-  }
-  aero::OperatingPoint op{rs.omega, wind_speed, core::two_pi / (rs.omega * rs.steps_per_rev)};
+  const double wind_speed = op.wind.reference_speed();
   const auto t0 = std::chrono::steady_clock::now();
-  coupling::AeroelasticSimulation sim(model, rs.params, op, s.coupling);
+  coupling::CouplingSettings cs = s.coupling;
+  if (cs.damping_ratio > 0.0) {
+    cs.damping_reference_frequency =
+        damping_reference_frequency(model, op.omega, s.damping_mode, cs.coriolis, cs.terms);
+  }
+  coupling::AeroelasticSimulation sim(model, rs.params, op, cs);
   AeroelasticRun run;
   run.wind_speed = wind_speed;
   const double R = rs.params.path->max_radius();
-  run.tsr = R * rs.omega / wind_speed;
+  run.tsr = R * op.omega / wind_speed;
   run.beta = sim.damping_beta();
   run.omega_ref = sim.reference_frequency();
-  const long steps = static_cast<long>(rs.revs) * rs.steps_per_rev;
+  const long steps = rs.steps;
   const double L = model.length();
   const int n = model.elements();
   const section::SectionProperties root = model.section_at(L);
@@ -89,7 +71,7 @@ AeroelasticRun run_aeroelastic(const beam::BeamModel& model, const AeroelasticSe
   std::sort(snaps.begin(), snaps.end());
   std::sort(profiles.begin(), profiles.end());
   std::size_t next_snap = 0, next_profile = 0;
-  const double half_step_deg = 0.5 * core::rad_to_deg(rs.omega * op.dt);
+  const double half_step_deg = 0.5 * core::rad_to_deg(op.omega * op.dt);
   const double q_area = 0.5 * rs.params.air_density * rs.params.path->swept_area();
   std::ostringstream label;
   label << "vawt-transient aeroelastic (TSR " << run.tsr << ")";
@@ -108,10 +90,8 @@ AeroelasticRun run_aeroelastic(const beam::BeamModel& model, const AeroelasticSe
         sp.tau.push_back(f(beam::kTau));
         sp.m1.push_back(f(beam::kM1));
         sp.m2.push_back(f(beam::kM2));
-        sp.stress_ea.push_back(p.youngs_modulus *
-                               strain_at(p, f(beam::kTau), f(beam::kM1), f(beam::kM2), 0.0, 0.0));
-        sp.stress_te.push_back(p.youngs_modulus * strain_at(p, f(beam::kTau), f(beam::kM1),
-                                                            f(beam::kM2), p.x_te, 0.0));
+        sp.stress_ea.push_back(stress_at(p, f, 0.0));
+        sp.stress_te.push_back(stress_at(p, f, p.x_te));
       }
       run.profiles.push_back(std::move(sp));
     }
@@ -126,7 +106,7 @@ AeroelasticRun run_aeroelastic(const beam::BeamModel& model, const AeroelasticSe
     rec.time = sim.time();
     rec.azimuth_deg = core::rad_to_deg(sim.azimuth());
     rec.torque = sim.aero().torque();
-    rec.cp = rs.omega * rec.torque / (q_area * std::pow(wind_speed, 3));
+    rec.cp = op.omega * rec.torque / (q_area * std::pow(wind_speed, 3));
     for (int b = 0; b < rs.params.blades; ++b) {
       BladeRecord br;
       // state after the substeps belongs to t + dt; the loads to t: report both at t + dt's
@@ -136,19 +116,16 @@ AeroelasticRun run_aeroelastic(const beam::BeamModel& model, const AeroelasticSe
       br.root_m1 = f(beam::kM1);
       br.root_m2 = f(beam::kM2);
       br.root_tau = f(beam::kTau);
-      br.root_strain_ea = strain_at(root, br.root_tau, br.root_m1, br.root_m2, 0.0, 0.0);
-      br.root_strain_te = strain_at(root, br.root_tau, br.root_m1, br.root_m2, root.x_te, 0.0);
+      br.root_strain_ea = beam::axial_strain(root, br.root_tau, br.root_m1, br.root_m2, 0.0, 0.0);
+      br.root_strain_te =
+          beam::axial_strain(root, br.root_tau, br.root_m1, br.root_m2, root.x_te, 0.0);
       br.root_stress_ea = root.youngs_modulus * br.root_strain_ea;
       br.root_stress_te = root.youngs_modulus * br.root_strain_te;
       for (std::size_t i = 0; i < rs.stations.size(); ++i) {
         const coupling::Vec6 fs = sim.section(b, rs.stations[i] * L).f;
         const auto& p = st_props[i];
-        br.station_stress_ea.push_back(p.youngs_modulus * strain_at(p, fs(beam::kTau),
-                                                                    fs(beam::kM1), fs(beam::kM2),
-                                                                    0.0, 0.0));
-        br.station_stress_te.push_back(p.youngs_modulus * strain_at(p, fs(beam::kTau),
-                                                                    fs(beam::kM1), fs(beam::kM2),
-                                                                    p.x_te, 0.0));
+        br.station_stress_ea.push_back(stress_at(p, fs, 0.0));
+        br.station_stress_te.push_back(stress_at(p, fs, p.x_te));
       }
       rec.blades.push_back(std::move(br));
     }
@@ -161,17 +138,14 @@ AeroelasticRun run_aeroelastic(const beam::BeamModel& model, const AeroelasticSe
       std::ostringstream tag;
       tag << std::lround(snaps[next_snap]) << "deg_tsr" << run.tsr;
       const std::string wake = "wake_" + tag.str() + ".vtp";
-      sim.aero().write_vtp(out->file(wake));
+      io::write_wake_vtp(out->file(wake), wake_lines(sim.aero()));
       // deformed blades: elastic axis with its displacement and stresses
       const std::string blades = "blades_" + tag.str() + ".vtp";
-      std::ofstream os(out->file(blades));
-      const int nb = rs.params.blades;
-      os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\">\n<PolyData>\n"
-         << "<Piece NumberOfPoints=\"" << nb * (n + 1) << "\" NumberOfLines=\"" << nb << "\">\n"
-         << "<PointData>\n";
-      std::ostringstream pts, disp, sea, ste;
-      for (int b = 0; b < nb; ++b) {
-        const double theta = core::two_pi * b / nb + rs.omega * sim.structure_time();
+      io::BladeLines bl;
+      bl.blades = rs.params.blades;
+      bl.nodes_per_blade = n + 1;
+      for (int b = 0; b < bl.blades; ++b) {
+        const double theta = core::two_pi * b / bl.blades + op.omega * sim.structure_time();
         const Eigen::Matrix3d Rr = core::R_in_rot(theta);
         for (int i = 0; i <= n; ++i) {
           const auto& pp = model.node_point[static_cast<std::size_t>(i)];
@@ -181,36 +155,13 @@ AeroelasticRun run_aeroelastic(const beam::BeamModel& model, const AeroelasticSe
               Rr * core::R_rot_sec(pp.phi) * Eigen::Vector3d(sr.y(0), sr.y(2), sr.y(4));
           const Eigen::Vector3d x = Rr * Eigen::Vector3d(pp.r, 0.0, pp.z) + d;
           const auto p = model.section_at(model.s_node[static_cast<std::size_t>(i)]);
-          pts << x.x() << ' ' << x.y() << ' ' << x.z() << '\n';
-          disp << d.x() << ' ' << d.y() << ' ' << d.z() << '\n';
-          sea << p.youngs_modulus *
-                     strain_at(p, sr.f(beam::kTau), sr.f(beam::kM1), sr.f(beam::kM2), 0, 0)
-              << ' ';
-          ste << p.youngs_modulus *
-                     strain_at(p, sr.f(beam::kTau), sr.f(beam::kM1), sr.f(beam::kM2), p.x_te, 0)
-              << ' ';
+          bl.points.push_back({x.x(), x.y(), x.z()});
+          bl.displacement.push_back({d.x(), d.y(), d.z()});
+          bl.stress_ea.push_back(stress_at(p, sr.f, 0.0));
+          bl.stress_te.push_back(stress_at(p, sr.f, p.x_te));
         }
       }
-      os << "<DataArray type=\"Float64\" Name=\"displacement_m\" NumberOfComponents=\"3\" "
-            "format=\"ascii\">\n"
-         << disp.str()
-         << "</DataArray>\n<DataArray type=\"Float64\" Name=\"stress_ea_pa\" "
-            "format=\"ascii\">\n"
-         << sea.str()
-         << "\n</DataArray>\n<DataArray type=\"Float64\" Name=\"stress_te_pa\" "
-            "format=\"ascii\">\n"
-         << ste.str()
-         << "\n</DataArray>\n</PointData>\n<Points><DataArray type=\"Float64\" "
-            "NumberOfComponents=\"3\" format=\"ascii\">\n"
-         << pts.str()
-         << "</DataArray></Points>\n<Lines><DataArray type=\"Int64\" "
-            "Name=\"connectivity\" format=\"ascii\">\n";
-      for (int i = 0; i < nb * (n + 1); ++i)
-        os << i << ' ';
-      os << "\n</DataArray><DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-      for (int b = 1; b <= nb; ++b)
-        os << b * (n + 1) << ' ';
-      os << "\n</DataArray></Lines>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+      io::write_blades_vtp(out->file(blades), bl);
       run.snapshots.push_back(wake);
       run.snapshots.push_back(blades);
       ++next_snap;
@@ -228,56 +179,33 @@ AeroelasticRun run_aeroelastic(const beam::BeamModel& model, const AeroelasticSe
   // Per-revolution statistics (blade 1).
   const auto spr = static_cast<std::size_t>(rs.steps_per_rev);
   for (std::size_t k0 = 0; k0 + spr <= run.records.size(); k0 += spr) {
-    RevolutionStats r;
-    r.revolution = static_cast<int>(k0 / spr) + 1;
-    double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300, smin = 1e300, smax = -1e300;
+    std::vector<double> torque, u, v, tau, ste;
     for (std::size_t i = k0; i < k0 + spr; ++i) {
       const auto& rec = run.records[i];
       const auto& b = rec.blades.front();
-      r.torque_mean += rec.torque / static_cast<double>(spr);
-      r.eq_u_mean += b.equator(beam::kU) / static_cast<double>(spr);
-      r.eq_v_mean += b.equator(beam::kV) / static_cast<double>(spr);
-      r.root_tau_mean += b.root_tau / static_cast<double>(spr);
-      umin = std::min(umin, b.equator(beam::kU));
-      umax = std::max(umax, b.equator(beam::kU));
-      vmin = std::min(vmin, b.equator(beam::kV));
-      vmax = std::max(vmax, b.equator(beam::kV));
-      smin = std::min(smin, b.root_stress_te);
-      smax = std::max(smax, b.root_stress_te);
+      torque.push_back(rec.torque);
+      u.push_back(b.equator(beam::kU));
+      v.push_back(b.equator(beam::kV));
+      tau.push_back(b.root_tau);
+      ste.push_back(b.root_stress_te);
     }
-    r.eq_u_range = umax - umin;
-    r.eq_v_range = vmax - vmin;
-    r.root_te_vibratory = 0.5 * (smax - smin);
-    r.cp = rs.omega * r.torque_mean / (q_area * std::pow(wind_speed, 3));
+    RevolutionStats r;
+    r.revolution = static_cast<int>(k0 / spr) + 1;
+    const post::WindowStats wu = post::window_stats(u.data(), spr);
+    const post::WindowStats wv = post::window_stats(v.data(), spr);
+    r.torque_mean = post::window_stats(torque.data(), spr).mean;
+    r.eq_u_mean = wu.mean;
+    r.eq_u_range = wu.range();
+    r.eq_v_mean = wv.mean;
+    r.eq_v_range = wv.range();
+    r.root_tau_mean = post::window_stats(tau.data(), spr).mean;
+    r.root_te_vibratory = post::window_stats(ste.data(), spr).amplitude();
+    r.cp = op.omega * r.torque_mean / (q_area * std::pow(wind_speed, 3));
     run.revolutions.push_back(r);
   }
   if (!run.revolutions.empty()) {
-    // The first revolution from which every later one satisfies `close` against the last one,
-    // returned as the number of revolutions before it (-1: never).
-    const RevolutionStats& last = run.revolutions.back();
-    auto settled_after = [&](auto close) {
-      for (const auto& r : run.revolutions) {
-        bool all = true;
-        for (const auto& q : run.revolutions) {
-          if (q.revolution >= r.revolution) all = all && close(q);
-        }
-        if (all) return r.revolution - 1;
-      }
-      return -1;
-    };
-    // Mean (quasi-static) response: plunge within 3 %, root force within 2 %, chordwise mean
-    // within 10 % of the chordwise range.
-    run.settled_after_revs = settled_after([&](const RevolutionStats& q) {
-      return std::abs(q.eq_u_mean - last.eq_u_mean) <= 0.03 * std::abs(last.eq_u_mean) &&
-             std::abs(q.root_tau_mean - last.root_tau_mean) <=
-                 0.02 * std::abs(last.root_tau_mean) &&
-             std::abs(q.eq_v_mean - last.eq_v_mean) <= 0.1 * last.eq_v_range;
-    });
-    // Vibration amplitudes (peak to peak of u and v) within 15 %.
-    run.amplitudes_settled_after_revs = settled_after([&](const RevolutionStats& q) {
-      return std::abs(q.eq_u_range - last.eq_u_range) <= 0.15 * last.eq_u_range &&
-             std::abs(q.eq_v_range - last.eq_v_range) <= 0.15 * last.eq_v_range;
-    });
+    run.settled_after_revs = post::means_settled_after(run.revolutions);
+    run.amplitudes_settled_after_revs = post::amplitudes_settled_after(run.revolutions);
     const int skip = std::min(s.transient_revs, static_cast<int>(run.revolutions.size()) - 1);
     int count = 0;
     for (const auto& r : run.revolutions) {
@@ -440,15 +368,16 @@ void write_aeroelastic_study(const io::Case& c, const beam::BeamModel& model,
       ch[4].push_back(b.root_stress_te);
       ch[5].push_back(b.root_tau);
     }
-    const double dt = core::two_pi / (rs.omega * rs.steps_per_rev);
+    const double omega = io::rotor_speed(c);
+    const double dt = core::time_step(omega, rs.steps_per_rev);
     std::vector<std::vector<std::pair<double, double>>> sp;
     for (const auto& x : ch)
-      sp.push_back(amplitude_spectrum(x, dt));
+      sp.push_back(post::amplitude_spectrum(x, dt));
     io::CsvWriter csv(
         out.file("spectra.csv"),
         {"freq_hz", "freq_rad_s", "harmonic_per_rev", "eq_u_amp_m", "eq_v_amp_m", "eq_w_amp_m",
          "eq_alpha_amp_rad", "root_stress_te_amp_pa", "root_tau_amp_n"});
-    const double f_rot = rs.omega / core::two_pi;
+    const double f_rot = omega / core::two_pi;
     for (std::size_t k = 0; !sp.empty() && k < sp[0].size(); ++k) {
       const double f = sp[0][k].first;
       csv.row(f, core::two_pi * f, f / f_rot, sp[0][k].second, sp[1][k].second, sp[2][k].second,
@@ -512,7 +441,7 @@ void write_aeroelastic_study(const io::Case& c, const beam::BeamModel& model,
                        {{"mesh_elements", model.elements()},
                         {"substeps", s.coupling.substeps},
                         {"damping_ratio", s.coupling.damping_ratio},
-                        {"damping_mode", s.coupling.damping_mode},
+                        {"damping_mode", s.damping_mode},
                         {"initial_state",
                          s.coupling.initial == coupling::InitialState::kStatic ? "static" : "zero"},
                         {"damping_beta_s", main.beta},
@@ -559,4 +488,4 @@ void write_aeroelastic_study(const io::Case& c, const beam::BeamModel& model,
   }
 }
 
-}  // namespace vawt::app
+}  // namespace vawt::drivers

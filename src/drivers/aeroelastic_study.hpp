@@ -12,30 +12,34 @@
 /// vibratory_stress.png. A run stopped by SIGINT writes what it has, marked partial.
 ///
 /// Usage:
-///   auto s = vawt::app::aeroelastic_settings(c);
-///   auto run = vawt::app::run_aeroelastic(model, s, wind, &out, &stop_flag);
+///   auto s = vawt::drivers::aeroelastic_settings(c);
+///   auto run = vawt::drivers::run_aeroelastic(model, s, vawt::io::operating_point(c, u), &out,
+///                                             &stop_flag);
 #include <atomic>
 #include <iosfwd>
 #include <string>
 #include <vector>
 
-#include "app/rigid_study.hpp"
 #include "beam/beam_model.hpp"
 #include "coupling/aeroelastic.hpp"
+#include "drivers/rigid_study.hpp"
 #include "io/config.hpp"
 #include "io/output.hpp"
+#include "post/revolutions.hpp"
 
-namespace vawt::app {
+namespace vawt::drivers {
 
 struct AeroelasticSettings {
-  RigidSettings run;                    ///< aerodynamic model, rotor speed, revolutions, stations
-  coupling::CouplingSettings coupling;  ///< substeps, damping, switches
+  RigidSettings run;                    ///< aerodynamic model, steps, stations
+  coupling::CouplingSettings coupling;  ///< substeps, damping, switches (the damping's reference
+                                        ///< frequency is computed per run from damping_mode)
+  int damping_mode = 10;                ///< the damping ratio is reached at this mode [-]
   std::vector<double> stress_azimuths_deg;  ///< cumulative azimuths for stress_along_blade.csv
                                             ///< (none reached: the last step)
   int transient_revs = 3;  ///< revolutions left out of spectra and vibratory stress
 };
 
-/// From a case (aero, transient sections); throws core::InputError if aero or section is missing.
+/// From a case (aero, transient sections): io::validate_transient(c, true), then the settings.
 AeroelasticSettings aeroelastic_settings(const io::Case& c);
 
 /// Per blade, per aerodynamic step.
@@ -55,13 +59,7 @@ struct StressProfile {  ///< along the blade at one azimuth
   int blade = 0;
   std::vector<double> s, tau, m1, m2, stress_ea, stress_te;
 };
-struct RevolutionStats {
-  int revolution = 0;
-  double cp = 0.0, torque_mean = 0.0;
-  double eq_u_mean = 0.0, eq_u_range = 0.0, eq_v_mean = 0.0, eq_v_range = 0.0;
-  double root_tau_mean = 0.0;
-  double root_te_vibratory = 0.0;  ///< (max - min)/2 of the root trailing-edge stress [Pa]
-};
+using post::RevolutionStats;
 
 struct AeroelasticRun {
   double tsr = 0.0, wind_speed = 0.0;
@@ -85,16 +83,14 @@ struct AeroelasticRun {
   double structure_seconds = 0.0;  ///< of `seconds`: loads, Newmark substeps and feedback [s]
 };
 
-/// Runs one operating point (wind speed [m/s]). `stop` (may be null) ends the run early.
+/// Runs one operating point (io::operating_point); the damping's reference frequency is the
+/// damping_mode-th natural frequency at the rotor speed. `stop` (may be null) ends the run early.
 AeroelasticRun run_aeroelastic(const beam::BeamModel& model, const AeroelasticSettings& s,
-                               double wind_speed, io::Staging* out, const std::atomic<bool>* stop);
+                               const core::OperatingPoint& op, io::Staging* out,
+                               const std::atomic<bool>* stop);
 
 void write_aeroelastic_study(const io::Case& c, const beam::BeamModel& model,
                              const AeroelasticSettings& s, const std::vector<AeroelasticRun>& runs,
                              io::Staging& out, bool plot, std::ostream& log);
 
-/// Single-sided amplitude spectrum of x sampled at dt: (frequency [Hz], amplitude) with the mean
-/// at index 0 (FFTW).
-std::vector<std::pair<double, double>> amplitude_spectrum(const std::vector<double>& x, double dt);
-
-}  // namespace vawt::app
+}  // namespace vawt::drivers

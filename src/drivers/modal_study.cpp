@@ -1,4 +1,4 @@
-#include "app/modal_study.hpp"
+#include "drivers/modal_study.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -8,9 +8,11 @@
 
 #include "core/frames.hpp"
 #include "core/units.hpp"
+#include "drivers/setup.hpp"
+#include "io/vtk.hpp"
 #include "modal/eigen_solver.hpp"
 
-namespace vawt::app {
+namespace vawt::drivers {
 
 using clock_type = std::chrono::steady_clock;
 
@@ -23,20 +25,21 @@ double seconds_since(clock_type::time_point t0) {
 ModalStudy run_modal_study(const io::Case& c) {
   ModalStudy s;
   auto t0 = clock_type::now();
-  s.model = beam::build_beam_model(c.path, c.sections, c.beam);
+  s.model = blade_model(c);
   s.seconds_model = seconds_since(t0);
 
   t0 = clock_type::now();
-  s.campbell = modal::campbell_sweep(s.model, c.modal.campbell);
+  s.rpm = c.modal.rpm_speeds();
+  s.campbell = modal::campbell_sweep(s.model, c.modal.campbell());
   s.seconds_sweep = seconds_since(t0);
 
   t0 = clock_type::now();
-  const double omega = core::rpm_to_rad_s(c.rotor_speed_rpm);
-  if (c.modal.campbell.dense) {
-    s.operating = modal::solve_dense(s.model, omega, c.modal.campbell.modal);
+  const double omega = io::rotor_speed(c);
+  if (c.modal.dense) {
+    s.operating = modal::solve_dense(s.model, omega, c.modal.modal);
   } else {
     modal::SparseModalSolver solver(s.model);
-    s.operating = solver.solve(omega, c.modal.campbell.modal);
+    s.operating = solver.solve(omega, c.modal.modal);
   }
   s.seconds_operating = seconds_since(t0);
   std::vector<double> f;
@@ -68,11 +71,11 @@ namespace {
 void write_campbell_csv(const ModalStudy& s, const std::string& path) {
   io::CsvWriter csv(
       path, {"rpm", "mode", "label", "freq_hz", "freq_rad_s", "damping_ratio", "confidence"});
-  for (std::size_t k = 0; k < s.campbell.rpm.size(); ++k) {
+  for (std::size_t k = 0; k < s.rpm.size(); ++k) {
     for (std::size_t j = 0; j < s.campbell.tracked.size(); ++j) {
       const auto& t = s.campbell.tracked[j];
-      csv.row(s.campbell.rpm[k], j + 1, t.label[k], t.omega[k] / core::two_pi, t.omega[k],
-              t.damping[k], t.confidence[k]);
+      csv.row(s.rpm[k], j + 1, t.label[k], t.omega[k] / core::two_pi, t.omega[k], t.damping[k],
+              t.confidence[k]);
     }
   }
   csv.close();
@@ -114,31 +117,28 @@ void write_resonance_csv(const ModalStudy& s, const std::string& path) {
 /// Legacy VTK polydata: the blade at azimuth 0 in the inertial frame, one vector field per mode
 /// (real part of the translation, inertial frame).
 void write_modes_vtk(const ModalStudy& s, const std::string& path) {
-  std::ofstream os(path);
+  io::ModeShapes m;
+  m.title = "vawt mode shapes at the operating speed";
   const int n = s.model.elements();
-  os << "# vtk DataFile Version 3.0\nvawt mode shapes at the operating speed\nASCII\n"
-     << "DATASET POLYDATA\nPOINTS " << n + 1 << " double\n";
   const Eigen::Matrix3d R_in_rot = core::R_in_rot(0.0);
   for (int i = 0; i <= n; ++i) {
     const auto& p = s.model.node_point[static_cast<std::size_t>(i)];
     const Eigen::Vector3d x = R_in_rot * Eigen::Vector3d(p.r, 0.0, p.z);
-    os << x(0) << ' ' << x(1) << ' ' << x(2) << '\n';
+    m.points.push_back({x(0), x(1), x(2)});
   }
-  os << "LINES 1 " << n + 2 << '\n' << n + 1;
-  for (int i = 0; i <= n; ++i)
-    os << ' ' << i;
-  os << "\nPOINT_DATA " << n + 1 << '\n';
-  for (std::size_t m = 0; m < s.operating.modes.size(); ++m) {
-    os << "VECTORS mode_" << m + 1 << " double\n";
-    const Eigen::VectorXcd& x = s.operating.modes[m].shape;
+  for (const auto& mode : s.operating.modes) {
+    const Eigen::VectorXcd& x = mode.shape;
+    std::vector<io::Point3> field;
     for (int i = 0; i <= n; ++i) {
       const auto& p = s.model.node_point[static_cast<std::size_t>(i)];
       const Eigen::Vector3d d_sec(x(6 * i + beam::kU).real(), x(6 * i + beam::kV).real(),
                                   x(6 * i + beam::kW).real());
       const Eigen::Vector3d d = R_in_rot * core::R_rot_sec(p.phi) * d_sec;
-      os << d(0) << ' ' << d(1) << ' ' << d(2) << '\n';
+      field.push_back({d(0), d(1), d(2)});
     }
+    m.modes.push_back(std::move(field));
   }
+  io::write_mode_shapes_vtk(path, m);
 }
 
 void plot_campbell(const io::Case& c, const ModalStudy& s, const std::string& script,
@@ -154,8 +154,8 @@ void plot_campbell(const io::Case& c, const ModalStudy& s, const std::string& sc
     for (double w : t.omega)
       fmax = std::max(fmax, w / core::two_pi);
   }
-  double rmin = std::min(s.campbell.rpm.front(), c.rotor_speed_rpm);
-  double rmax = std::max(s.campbell.rpm.back(), c.rotor_speed_rpm);
+  double rmin = std::min(s.rpm.front(), c.rotor_speed_rpm);
+  double rmax = std::max(s.rpm.back(), c.rotor_speed_rpm);
   if (rmax - rmin < 1.0) {  // a single speed: give the axis some width
     rmin = std::max(0.0, rmin - 1.0);
     rmax += 1.0;
@@ -176,8 +176,8 @@ void plot_campbell(const io::Case& c, const ModalStudy& s, const std::string& sc
        << (j + 1 < s.campbell.tracked.size() ? ", " : "\n");
   }
   for (const auto& t : s.campbell.tracked) {
-    for (std::size_t k = 0; k < s.campbell.rpm.size(); ++k) {
-      gp << s.campbell.rpm[k] << ' ' << t.omega[k] / core::two_pi << '\n';
+    for (std::size_t k = 0; k < s.rpm.size(); ++k) {
+      gp << s.rpm[k] << ' ' << t.omega[k] / core::two_pi << '\n';
     }
     gp << "e\n";
   }
@@ -246,7 +246,7 @@ void write_modal_study(const io::Case& c, const ModalStudy& s, io::Staging& out,
     for (double cf : t.confidence)
       min_conf = std::min(min_conf, cf);
   }
-  const auto& cs = c.modal.campbell;
+  const auto& cs = c.modal;
   nlohmann::json j = {
       {"case", c.name},
       {"config", c.config_path},
@@ -301,4 +301,4 @@ void write_modal_study(const io::Case& c, const ModalStudy& s, io::Staging& out,
   }
 }
 
-}  // namespace vawt::app
+}  // namespace vawt::drivers

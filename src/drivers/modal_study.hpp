@@ -6,9 +6,9 @@
 ///
 /// Usage:
 ///   vawt::io::Case c = vawt::io::load_case("configs/sandia-17m.yaml");
-///   vawt::app::ModalStudy study = vawt::app::run_modal_study(c);
+///   vawt::drivers::ModalStudy study = vawt::drivers::run_modal_study(c);
 ///   vawt::io::Staging out("results");
-///   vawt::app::write_modal_study(c, study, out, true, std::cerr);
+///   vawt::drivers::write_modal_study(c, study, out, true, std::cerr);
 ///   out.commit();
 #include <iosfwd>
 #include <vector>
@@ -19,12 +19,13 @@
 #include "modal/campbell.hpp"
 #include "modal/resonance.hpp"
 
-namespace vawt::app {
+namespace vawt::drivers {
 
 struct ModalStudy {
   beam::BeamModel model;
-  modal::CampbellResult campbell;
-  modal::ModalResult operating;  ///< modes at the operating rotor speed
+  std::vector<double> rpm;         ///< the sweep's speeds as the user gave them [rpm]
+  modal::CampbellResult campbell;  ///< at the same speeds (in rad/s)
+  modal::ModalResult operating;    ///< modes at the operating rotor speed
   std::vector<modal::ModeLabel> operating_labels;
   std::vector<modal::ResonanceRow> resonance;  ///< at the operating speed
   double seconds_model = 0.0;                  ///< wall time to build the model [s]
@@ -43,4 +44,4 @@ void write_modal_study(const io::Case& c, const ModalStudy& s, io::Staging& out,
 /// entry, so a standing (real) mode plots as it is.
 std::vector<double> signed_component(const Eigen::VectorXcd& shape, int component);
 
-}  // namespace vawt::app
+}  // namespace vawt::drivers

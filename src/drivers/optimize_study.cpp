@@ -1,16 +1,17 @@
-#include "app/optimize_study.hpp"
+#include "drivers/optimize_study.hpp"
 
 #include <fstream>
 #include <ostream>
 #include <sstream>
 
-#include "app/aeroelastic_study.hpp"
-#include "app/modal_study.hpp"
 #include "beam/beam_model.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"
+#include "drivers/aeroelastic_study.hpp"
+#include "drivers/modal_study.hpp"
+#include "drivers/setup.hpp"
 
-namespace vawt::app {
+namespace vawt::drivers {
 
 using core::format_number;
 
@@ -49,44 +50,56 @@ std::string limiting_constraint(const optimize::Problem& p, const optimize::Eval
   return os.str();
 }
 
-std::vector<VerifyRun> verify_design(const optimize::Problem& p, const optimize::Evaluation& best,
+DesignSearch load_design_search(const std::string& config_path, const io::LoadOptions& options) {
+  io::ProblemConfig pc = io::load_problem(config_path, options);
+  optimize::Problem problem(pc.settings, pc.design, pc.config_path);
+  return {std::move(pc), std::move(problem), options};
+}
+
+std::string DesignSearch::best_yaml(const optimize::Evaluation& e) const {
+  const optimize::Design d = problem.design(e.x, e.combination);
+  const optimize::Problem::Sweep sw = problem.sweep(d.rotor_speed_rpm);
+  const int modes = std::max(problem.constraints.modes, config.base.modal.modal.modes);
+  return io::design_yaml(config, e.x, problem.combination_values(e.combination), sw.lo, sw.top,
+                         sw.step, modes);
+}
+
+io::Case DesignSearch::best_case(const optimize::Evaluation& e) const {
+  return io::load_case_from_string(best_yaml(e), config.config_path, load_options);
+}
+
+std::vector<VerifyRun> verify_design(const DesignSearch& ds, const optimize::Evaluation& best,
                                      bool progress) {
-  const std::string text = p.design_yaml(best.x, best.combination);
-  const io::Case c = io::load_case_from_string(text, p.config_path, p.load_options);
+  const optimize::Problem& p = ds.problem;
+  io::Case c = ds.best_case(best);
   if (!c.aero.present) {
     throw core::InputError(p.config_path + ": aero", "", "an aero section for --verify");
   }
-  AeroelasticSettings s = aeroelastic_settings(c);
-  s.run.revs = p.verify.revs;
-  s.run.steps_per_rev = p.verify.steps_per_rev;
-  s.run.progress = progress;
-  s.run.snapshots_deg.clear();
-  s.stress_azimuths_deg.clear();
-  std::vector<double> winds = p.verify.wind_speeds_mps;
-  if (winds.empty()) {
-    if (c.wind.tsr > 0.0) {
-      winds.push_back(wind_for_tsr(s.run, c.wind.tsr));
-    } else if (c.wind.wind_speed_mps > 0.0) {
-      winds.push_back(c.wind.wind_speed_mps);
-    } else {
-      throw core::InputError(p.config_path + ": optimize.verify.wind_speeds_mps", "",
-                             "wind speeds for --verify (or a wind section)");
-    }
+  c.transient.revs = p.verify.revs;
+  c.transient.steps_per_rev = p.verify.steps_per_rev;
+  c.transient.snapshots_deg.clear();
+  c.transient.stress_azimuths_deg.clear();
+  if (!p.verify.wind_speeds_mps.empty()) c.wind_speeds = p.verify.wind_speeds_mps;
+  if (c.wind_speeds.empty()) {
+    throw core::InputError(p.config_path + ": optimize.verify.wind_speeds_mps", "",
+                           "wind speeds for --verify (or a wind section)");
   }
-  const beam::BeamModel model = beam::build_beam_model(c.path, c.sections, c.beam);
+  AeroelasticSettings s = aeroelastic_settings(c);
+  s.run.progress = progress;
+  const beam::BeamModel model = blade_model(c);
   std::vector<VerifyRun> out;
-  for (double u : winds) {
-    const AeroelasticRun r = run_aeroelastic(model, s, u, nullptr, nullptr);
+  for (double u : c.wind_speeds) {
+    const AeroelasticRun r = run_aeroelastic(model, s, io::operating_point(c, u), nullptr, nullptr);
     out.push_back({u, r.tsr, r.cp, r.root_te_vibratory, r.equator_u_mean, r.root_tau_mean});
   }
   return out;
 }
 
-void write_optimize_study(const optimize::Problem& p, const optimize::SearchResult& r,
+void write_optimize_study(const DesignSearch& ds, const optimize::SearchResult& r,
                           const std::vector<VerifyRun>& verify, io::Staging& out,
                           io::Staging& modal_out, bool plot, std::ostream& log) {
+  const optimize::Problem& p = ds.problem;
   const auto& names = optimize::constraint_names();
-  const auto combos = p.combinations();
   {
     std::vector<std::string> header = {"evaluation", "stage", "combination"};
     for (const auto& c : p.choices)
@@ -110,7 +123,7 @@ void write_optimize_study(const optimize::Problem& p, const optimize::SearchResu
     for (std::size_t i = 0; i < r.history.size(); ++i) {
       const auto& e = r.history[i];
       os << i + 1 << ',' << r.stage[i] << ',' << e.combination + 1;
-      for (const auto& v : combos[static_cast<std::size_t>(e.combination)])
+      for (const auto& v : p.combination_values(e.combination))
         os << ',' << v;
       for (double x : e.x)
         os << ',' << x;
@@ -129,13 +142,13 @@ void write_optimize_study(const optimize::Problem& p, const optimize::SearchResu
     if (!os) throw core::InputError(out.file("history.csv"), "", "a writable output file");
   }
   const optimize::Evaluation& best = r.best_evaluation();
-  const std::string yaml = p.design_yaml(best.x, best.combination);
+  const std::string yaml = ds.best_yaml(best);
   {
     std::ofstream os(out.file("best.yaml"));
     os << yaml;
   }
   // The best design's modal study (Campbell diagram over the band and overspeed).
-  const io::Case bc = io::load_case_from_string(yaml, p.config_path, p.load_options);
+  const io::Case bc = io::load_case_from_string(yaml, p.config_path, ds.load_options);
   const ModalStudy ms = run_modal_study(bc);
   write_modal_study(bc, ms, modal_out, plot, log);
   if (!verify.empty()) {
@@ -156,7 +169,7 @@ void write_optimize_study(const optimize::Problem& p, const optimize::SearchResu
     vars[p.variables[i].key] = best.x[i];
   nlohmann::json choice = nlohmann::json::object();
   for (std::size_t i = 0; i < p.choices.size(); ++i) {
-    choice[p.choices[i].key] = combos[static_cast<std::size_t>(best.combination)][i];
+    choice[p.choices[i].key] = p.combination_values(best.combination)[i];
   }
   nlohmann::json g = nlohmann::json::object();
   for (std::size_t i = 0; i < names.size(); ++i)
@@ -204,4 +217,4 @@ void write_optimize_study(const optimize::Problem& p, const optimize::SearchResu
   io::write_json(out.file("summary.json"), j);
 }
 
-}  // namespace vawt::app
+}  // namespace vawt::drivers

@@ -6,17 +6,35 @@
 /// --verify, the aeroelastic check of the best design at the verify wind speeds (verify.csv).
 ///
 /// Usage:
-///   auto problem = vawt::optimize::load_problem(config);
-///   auto result = vawt::optimize::run_search(problem, &std::cerr, nullptr);
-///   vawt::app::write_optimize_study(problem, result, verify_runs, out, plot, std::cerr);
+///   vawt::drivers::DesignSearch ds = vawt::drivers::load_design_search(config);
+///   auto result = vawt::optimize::run_search(ds.problem, &std::cerr, nullptr);
+///   vawt::drivers::write_optimize_study(ds, result, verify_runs, out, modal_out, plot, std::cerr);
 #include <iosfwd>
 #include <vector>
 
+#include "io/config.hpp"
 #include "io/output.hpp"
+#include "io/problem_config.hpp"
 #include "optimize/problem.hpp"
 #include "optimize/search.hpp"
 
-namespace vawt::app {
+namespace vawt::drivers {
+
+/// A design search read from a config: its Params (io) and the problem built on them.
+struct DesignSearch {
+  io::ProblemConfig config;
+  optimize::Problem problem;
+  io::LoadOptions load_options;  ///< where the config's data files are looked for
+  /// best.yaml of an evaluated design: the config with its variables and choices set, the modal
+  /// sweep over the band and overspeed (io::design_yaml).
+  std::string best_yaml(const optimize::Evaluation& e) const;
+  /// That config, read back as a case (what vawt-modal and vawt-transient would run).
+  io::Case best_case(const optimize::Evaluation& e) const;
+};
+
+/// Reads the config's optimize section (io::load_problem) and builds the problem.
+DesignSearch load_design_search(const std::string& config_path,
+                                const io::LoadOptions& options = {});
 
 struct VerifyRun {
   double wind_speed = 0.0, tsr = 0.0, cp = 0.0;
@@ -27,11 +45,11 @@ struct VerifyRun {
 
 /// Runs the aeroelastic model on the best design at the verify wind speeds (the config's wind if
 /// none are given). Throws core::InputError if the config has no aero section.
-std::vector<VerifyRun> verify_design(const optimize::Problem& p, const optimize::Evaluation& best,
+std::vector<VerifyRun> verify_design(const DesignSearch& ds, const optimize::Evaluation& best,
                                      bool progress);
 
 /// Writes every output into `out`; the best design's modal study goes into `modal_out`.
-void write_optimize_study(const optimize::Problem& p, const optimize::SearchResult& r,
+void write_optimize_study(const DesignSearch& ds, const optimize::SearchResult& r,
                           const std::vector<VerifyRun>& verify, io::Staging& out,
                           io::Staging& modal_out, bool plot, std::ostream& log);
 
@@ -39,4 +57,4 @@ void write_optimize_study(const optimize::Problem& p, const optimize::SearchResu
 /// the largest value, e.g. "margin: 7.3 % < 10 % (mode 2 against 3P at 55 rpm)".
 std::string limiting_constraint(const optimize::Problem& p, const optimize::Evaluation& e);
 
-}  // namespace vawt::app
+}  // namespace vawt::drivers

@@ -1,11 +1,11 @@
-#include "app/progress.hpp"
+#include "drivers/progress.hpp"
 
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 
-namespace vawt::app {
+namespace vawt::drivers {
 
 Progress::Progress(std::string label, long total, bool enabled, double work_exponent)
     : label_(std::move(label)),
@@ -47,4 +47,4 @@ void Progress::finish() {
   std::fprintf(stderr, "%s: done in %.1f s\n", label_.c_str(), elapsed);
 }
 
-}  // namespace vawt::app
+}  // namespace vawt::drivers

@@ -5,7 +5,7 @@
 #include <chrono>
 #include <string>
 
-namespace vawt::app {
+namespace vawt::drivers {
 
 class Progress {
  public:
@@ -29,4 +29,4 @@ class Progress {
   std::chrono::steady_clock::time_point start_;
 };
 
-}  // namespace vawt::app
+}  // namespace vawt::drivers

@@ -1,4 +1,4 @@
-#include "app/rigid_study.hpp"
+#include "drivers/rigid_study.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -7,74 +7,37 @@
 #include <ostream>
 #include <sstream>
 
-#include "app/progress.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"
+#include "drivers/progress.hpp"
+#include "drivers/setup.hpp"
 
-namespace vawt::app {
+namespace vawt::drivers {
 
 using core::format_number;
 using core::InputError;
 
 RigidSettings rigid_settings(const io::Case& c) {
-  if (!c.aero.present) {
-    throw InputError(c.config_path + ": aero", "",
-                     "an aero section (airfoil table, elements) for the aerodynamic run");
-  }
+  io::validate_transient(c, false);
   RigidSettings s;
-  s.params = c.aero.params;
-  s.omega = core::rpm_to_rad_s(c.rotor_speed_rpm);
-  s.revs = c.transient.revs;
-  s.steps_per_rev = c.transient.steps_per_rev;
-  s.time_step = c.transient.time_step_s;
-  s.duration = c.transient.duration_s;
+  s.params = aero_params(c);
+  s.airfoil_file = io::resolve_airfoil(c);
+  s.steps = io::step_count(c);
+  s.steps_per_rev = io::rotor_speed(c) > 0.0 ? c.transient.steps_per_rev : 0;
   s.stations = c.transient.stations;
   s.snapshots_deg = c.transient.snapshots_deg;
-  for (double st : s.stations) {
-    if (!(st >= 0.0 && st <= 1.0)) {
-      throw InputError(c.config_path + ": transient.stations_s_over_length", format_number(st),
-                       "stations s/l in [0, 1]");
-    }
-  }
   return s;
 }
 
-double wind_for_tsr(const RigidSettings& s, double tsr) {
-  return s.params.path->max_radius() * s.omega / tsr;
-}
-
-RigidRun run_rigid(const RigidSettings& s, double wind_speed, io::Staging* out) {
-  aero::OperatingPoint op;
-  op.omega = s.omega;
-  op.wind_speed = wind_speed;
-  long steps = 0;
-  if (s.omega > 0.0) {
-    if (s.revs < 1)
-      throw InputError("transient.revs", std::to_string(s.revs), "at least 1 revolution");
-    if (s.steps_per_rev < 1) {
-      throw InputError("transient.steps_per_rev", std::to_string(s.steps_per_rev),
-                       "at least 1 step per revolution (a positive time step)");
-    }
-    op.dt = core::two_pi / (s.omega * s.steps_per_rev);
-    steps = static_cast<long>(s.revs) * s.steps_per_rev;
-  } else {
-    if (!(s.time_step > 0.0)) {
-      throw InputError("transient.time_step_s", format_number(s.time_step),
-                       "a positive time step in seconds for a rotor at rest");
-    }
-    if (!(s.duration > 0.0)) {
-      throw InputError("transient.duration_s", format_number(s.duration),
-                       "a positive duration in seconds for a rotor at rest");
-    }
-    op.dt = s.time_step;
-    steps = static_cast<long>(std::ceil(s.duration / s.time_step));
-  }
+RigidRun run_rigid(const RigidSettings& s, const core::OperatingPoint& op, io::Staging* out) {
+  const long steps = s.steps;
+  const double wind_speed = op.wind.reference_speed();
   const auto t0 = std::chrono::steady_clock::now();
   aero::VortexModel model(s.params, op);
   RigidRun run;
   run.wind_speed = wind_speed;
   const double R = s.params.path->max_radius();
-  run.tsr = s.omega > 0.0 ? R * s.omega / wind_speed : 0.0;
+  run.tsr = op.omega > 0.0 ? R * op.omega / wind_speed : 0.0;
   const double q_area = 0.5 * s.params.air_density * model.swept_area();
   const double L = s.params.path->length();
   // stations: the element whose midpoint is nearest
@@ -101,7 +64,7 @@ RigidRun run_rigid(const RigidSettings& s, double wind_speed, io::Staging* out) 
   if (run.tsr > 0.0) label << " (TSR " << run.tsr << ")";
   // the wake grows by a row per step, so the work so far grows like steps^2
   Progress progress(label.str(), steps, s.progress, 2.0);
-  const long last_rev_begin = s.omega > 0.0 ? steps - s.steps_per_rev : 0;
+  const long last_rev_begin = op.omega > 0.0 ? steps - s.steps_per_rev : 0;
   double sum_torque = 0.0;
   long n_avg = 0;
   for (long n = 0; n < steps; ++n) {
@@ -131,12 +94,12 @@ RigidRun run_rigid(const RigidSettings& s, double wind_speed, io::Staging* out) 
       }
     }
     while (out && next_snap < snaps.size() &&
-           r.azimuth_deg + 0.5 * core::rad_to_deg(s.omega * op.dt) >= snaps[next_snap]) {
+           r.azimuth_deg + 0.5 * core::rad_to_deg(op.omega * op.dt) >= snaps[next_snap]) {
       std::ostringstream name;
       name << "wake_" << std::lround(snaps[next_snap]) << "deg";
       if (run.tsr > 0.0) name << "_tsr" << run.tsr;
       name << ".vtp";
-      model.write_vtp(out->file(name.str()));
+      io::write_wake_vtp(out->file(name.str()), wake_lines(model));
       run.snapshots.push_back(name.str());
       ++next_snap;
     }
@@ -144,7 +107,7 @@ RigidRun run_rigid(const RigidSettings& s, double wind_speed, io::Staging* out) 
   }
   progress.finish();
   run.mean_torque = n_avg > 0 ? sum_torque / static_cast<double>(n_avg) : 0.0;
-  run.mean_power = s.omega * run.mean_torque;
+  run.mean_power = op.omega * run.mean_torque;
   run.cp = run.mean_power / (q_area * std::pow(wind_speed, 3));
   run.cq = run.mean_torque / (q_area * R * wind_speed * wind_speed);
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -238,15 +201,16 @@ void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vec
     const double q_area = 0.5 * s.params.air_density * s.params.path->swept_area();
     const double R = s.params.path->max_radius();
     const auto spr = static_cast<std::size_t>(std::max(1, s.steps_per_rev));
+    const double omega = io::rotor_speed(c);
     for (const auto& r : runs) {
-      if (!(s.omega > 0.0)) continue;
+      if (!(omega > 0.0)) continue;
       for (std::size_t k = 0; k + spr <= r.steps.size(); k += spr) {
         double tq = 0.0;
         for (std::size_t i = k; i < k + spr; ++i)
           tq += r.steps[i].torque;
         tq /= static_cast<double>(spr);
         const double u = r.wind_speed;
-        csv.row(r.tsr, k / spr + 1, tq, s.omega * tq, s.omega * tq / (q_area * u * u * u),
+        csv.row(r.tsr, k / spr + 1, tq, omega * tq, omega * tq / (q_area * u * u * u),
                 tq / (q_area * R * u * u));
       }
     }
@@ -295,7 +259,7 @@ void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vec
        {{"blades", p.blades},
         {"elements", p.elements},
         {"chord_m", p.chord},
-        {"airfoil", c.aero.airfoil_file},
+        {"airfoil", s.airfoil_file},
         {"reynolds", p.fixed_reynolds ? "fixed" : "variable"},
         {"fixed_reynolds", p.reynolds},
         {"near_wake", p.near_wake == aero::NearWake::kIterate ? "iterate" : "lagged"},
@@ -304,8 +268,8 @@ void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vec
         {"core_radius_m", p.core_radius > 0.0 ? p.core_radius : 0.05 * p.chord},
         {"core_growth_delta", p.core_growth_delta},
         {"swept_area_m2", p.path->swept_area()},
-        {"revs", s.revs},
-        {"steps_per_rev", s.steps_per_rev}}},
+        {"revs", c.transient.revs},
+        {"steps_per_rev", c.transient.steps_per_rev}}},
       {"points", points}};
   io::write_json(out.file("summary.json"), j);
   if (plot) {
@@ -325,4 +289,4 @@ void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vec
   }
 }
 
-}  // namespace vawt::app
+}  // namespace vawt::drivers

@@ -9,32 +9,31 @@
 /// wake_<azimuth>deg.vtp snapshots, and with plots torque.png, elements.png, power_curve.png.
 ///
 /// Usage:
-///   vawt::app::RigidSettings rs = vawt::app::rigid_settings(c);
-///   auto runs = vawt::app::run_rigid_sweep(c, rs, {4.36});
+///   vawt::drivers::RigidSettings rs = vawt::drivers::rigid_settings(c);
+///   vawt::drivers::RigidRun run = vawt::drivers::run_rigid(rs, vawt::io::operating_point(c, u),
+///   &out);
 #include <iosfwd>
 #include <string>
 #include <vector>
 
 #include "aero/vortex_model.hpp"
+#include "core/operating_point.hpp"
 #include "io/config.hpp"
 #include "io/output.hpp"
 
-namespace vawt::app {
+namespace vawt::drivers {
 
 struct RigidSettings {
-  aero::AeroParams params;            ///< the model (from the config, with command-line overrides)
-  double omega = 0.0;                 ///< rotor speed [rad/s]
-  int revs = 10;                      ///< revolutions [-]
-  int steps_per_rev = 40;             ///< steps per revolution [-]
-  double time_step = 0.0;             ///< [s], only for a rotor at rest
-  double duration = 0.0;              ///< [s], only for a rotor at rest
+  aero::AeroParams params;            ///< the model, airfoil table loaded (drivers/setup.hpp)
+  std::string airfoil_file;           ///< the table read (resolved path)
+  long steps = 0;                     ///< aerodynamic steps of a run [-]
+  int steps_per_rev = 0;              ///< steps per revolution (0: a rotor at rest) [-]
   std::vector<double> stations;       ///< s/l of the recorded stations [-]
   std::vector<double> snapshots_deg;  ///< cumulative rotor azimuths of wake snapshots [deg]
   bool progress = true;               ///< progress bar on stderr
 };
 
-/// Settings from a case (aero, transient sections); throws core::InputError if the case has no
-/// aero section or the time stepping is invalid.
+/// Settings from a validated case (io::validate_transient): reads the airfoil table.
 RigidSettings rigid_settings(const io::Case& c);
 
 struct StepRecord {
@@ -65,13 +64,10 @@ struct RigidRun {
   std::size_t final_wake_nodes = 0;
 };
 
-/// Runs one operating point; `wind_speed` [m/s]. Snapshots go into `out` (may be null).
-RigidRun run_rigid(const RigidSettings& s, double wind_speed, io::Staging* out);
-
-/// Wind speed for a tip-speed ratio: U = R_max Omega / tsr.
-double wind_for_tsr(const RigidSettings& s, double tsr);
+/// Runs one operating point (io::operating_point). Snapshots go into `out` (may be null).
+RigidRun run_rigid(const RigidSettings& s, const core::OperatingPoint& op, io::Staging* out);
 
 void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vector<RigidRun>& runs,
                        io::Staging& out, bool plot, std::ostream& log);
 
-}  // namespace vawt::app
+}  // namespace vawt::drivers

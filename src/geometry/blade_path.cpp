@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 #include <sstream>
+#include <type_traits>
 
 #include "core/error.hpp"
 #include "core/quadrature.hpp"
@@ -392,6 +393,23 @@ BladePathPtr make_points_path(const PointsSpec& spec) {
     r[i] = spec.r[order[i]];
   }
   return std::make_shared<PointsPath>(std::move(z), std::move(r));
+}
+
+BladePathPtr make_path(const PathSpec& spec) {
+  return std::visit(
+      [](const auto& s) -> BladePathPtr {
+        using T = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<T, SandiaSpec>) {
+          return make_sandia_path(s);
+        } else if constexpr (std::is_same_v<T, StraightSpec>) {
+          return make_straight_path(s);
+        } else if constexpr (std::is_same_v<T, PointsSpec>) {
+          return make_points_path(s);
+        } else {
+          return make_troposkien_path(s);
+        }
+      },
+      spec);
 }
 
 }  // namespace vawt::geometry

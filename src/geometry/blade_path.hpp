@@ -20,6 +20,7 @@
 ///   const vawt::geometry::PathPoint p = path->at(0.5 * path->length());  // the equator
 #include <memory>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace vawt::geometry {
@@ -111,5 +112,12 @@ BladePathPtr make_troposkien_path(const TroposkienLengthSpec& spec);
 BladePathPtr make_sandia_path(const SandiaSpec& spec);
 BladePathPtr make_straight_path(const StraightSpec& spec);
 BladePathPtr make_points_path(const PointsSpec& spec);
+
+/// Any of the blade shapes, as a value (a config's "geometry" section; a design variable of
+/// vawt-optimize changes one of its fields and the path is made again).
+using PathSpec =
+    std::variant<SandiaSpec, TroposkienSpec, TroposkienLengthSpec, StraightSpec, PointsSpec>;
+/// The path of any spec (the make_*_path above).
+BladePathPtr make_path(const PathSpec& spec);
 
 }  // namespace vawt::geometry

@@ -1,2 +1,2 @@
-vawt_module(io SOURCES yaml_reader.cpp config.cpp output.cpp
-            DEPS vawt::modal vawt::aero yaml-cpp nlohmann_json::nlohmann_json)
+vawt_module(io SOURCES yaml_reader.cpp config.cpp output.cpp vtk.cpp problem_config.cpp
+            DEPS vawt::geometry vawt::section yaml-cpp nlohmann_json::nlohmann_json)

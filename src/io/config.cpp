@@ -1,11 +1,14 @@
 #include "io/config.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 
 #include "core/error.hpp"
 #include "core/units.hpp"
 #include "io/yaml_reader.hpp"
+#include "section/spec.hpp"
 #include "section/thin_walled.hpp"
 
 namespace vawt::io {
@@ -36,9 +39,9 @@ namespace {
 // ---------------------------------------------------------------------------------------------
 // geometry
 
-geometry::BladePathPtr read_geometry(const Node& g) {
+geometry::PathSpec read_geometry(const Node& g) {
   const std::string type = g.choice_or("type", "", {"sandia", "troposkien", "straight", "points"});
-  geometry::BladePathPtr path;
+  geometry::PathSpec path;
   const std::vector<std::string> keys_by_type[] = {
       {"type", "equator_radius_m", "arc_radius_m", "straight_length_m"},
       {"type", "half_height_m", "equator_radius_m", "length_over_height"},
@@ -54,7 +57,7 @@ geometry::BladePathPtr read_geometry(const Node& g) {
     s.arc_radius = g.positive("arc_radius_m", "the radius of the middle arc in metres (> 0)");
     s.straight_length =
         g.positive("straight_length_m", "the length of each straight segment in metres (> 0)");
-    path = geometry::make_sandia_path(s);
+    path = s;
   } else if (type == "troposkien") {
     const double h = g.positive("half_height_m", "half the hub-to-hub height in metres (> 0)");
     if (g.has("length_over_height")) {
@@ -62,13 +65,13 @@ geometry::BladePathPtr read_geometry(const Node& g) {
       s.half_height = h;
       s.length_over_height =
           g.number("length_over_height", "the blade length over the height l/(2h), > 1");
-      path = geometry::make_troposkien_path(s);
+      path = s;
     } else {
       geometry::TroposkienSpec s;
       s.half_height = h;
       s.equator_radius = g.positive("equator_radius_m",
                                     "the equator radius in metres (or give length_over_height)");
-      path = geometry::make_troposkien_path(s);
+      path = s;
     }
   } else if (type == "straight") {
     geometry::StraightSpec s;
@@ -78,7 +81,7 @@ geometry::BladePathPtr read_geometry(const Node& g) {
     if (g.has("radius_m")) {
       s.radius_top = s.radius_bottom = g.positive("radius_m", "a radius in metres (> 0)");
     }
-    path = geometry::make_straight_path(s);
+    path = s;
   } else if (type == "points") {
     geometry::PointsSpec s;
     for (const Node& pt : g.child("points_m").elements()) {
@@ -90,7 +93,7 @@ geometry::BladePathPtr read_geometry(const Node& g) {
       s.r.push_back(rz[0].as_number("a radius r in metres"));
       s.z.push_back(rz[1].as_number("a height z in metres"));
     }
-    path = geometry::make_points_path(s);
+    path = s;
   } else {
     g.text("type", "one of sandia, troposkien, straight, points");
   }
@@ -144,35 +147,36 @@ const std::vector<std::string> kPropertyKeys = {"EA_n",
                                                 "youngs_modulus_pa",
                                                 "chord_m"};
 
-void apply_overrides(const Node& o, section::SectionProperties& p) {
+section::PropertyOverrides read_overrides(const Node& o) {
   o.expect_keys(kPropertyKeys);
+  section::PropertyOverrides r;
   const std::string num = "a number";
-  auto opt = [&](const char* key, double& field) {
+  auto opt = [&](const char* key, std::optional<double>& field) {
     if (o.has(key)) field = o.number(key, num);
   };
-  opt("EA_n", p.EA);
-  opt("EI_flatwise_nm2", p.EI_flat);
-  opt("EI_edgewise_nm2", p.EI_edge);
-  opt("GJ_nm2", p.GJ);
-  if (o.has("GA_n")) p.GA_flat = p.GA_edge = o.number("GA_n", num);
-  opt("GA_flatwise_n", p.GA_flat);
-  opt("GA_edgewise_n", p.GA_edge);
-  opt("mass_per_length_kg_m", p.mass);
-  opt("mass_offset_xalpha", p.x_alpha);
-  opt("neutral_offset_xn", p.x_n);
-  if (o.has("radius_of_gyration_m")) {
-    p.r_alpha = o.number("radius_of_gyration_m", num) / p.semichord();
-  }
-  opt("lambda", p.lambda);
-  opt("ea_ac_distance_m", p.d0);
-  opt("trailing_edge_offset_m", p.x_te);
-  opt("youngs_modulus_pa", p.youngs_modulus);
-  if (o.has("chord_m")) p.chord = o.number("chord_m", num);
+  opt("EA_n", r.EA);
+  opt("EI_flatwise_nm2", r.EI_flat);
+  opt("EI_edgewise_nm2", r.EI_edge);
+  opt("GJ_nm2", r.GJ);
+  opt("GA_n", r.GA);
+  opt("GA_flatwise_n", r.GA_flat);
+  opt("GA_edgewise_n", r.GA_edge);
+  opt("mass_per_length_kg_m", r.mass);
+  opt("mass_offset_xalpha", r.x_alpha);
+  opt("neutral_offset_xn", r.x_n);
+  opt("radius_of_gyration_m", r.radius_of_gyration);
+  opt("lambda", r.lambda);
+  opt("ea_ac_distance_m", r.d0);
+  opt("trailing_edge_offset_m", r.x_te);
+  opt("youngs_modulus_pa", r.youngs_modulus);
+  opt("chord_m", r.chord);
   o.finish();
+  return r;
 }
 
-section::SectionProperties read_direct(const Node& s) {
-  section::SectionProperties p;
+section::DirectSpec read_direct(const Node& s) {
+  section::DirectSpec d;
+  section::SectionProperties& p = d.props;
   p.chord = s.positive("chord_m", "the chord in metres (> 0)");
   p.EA = s.number("EA_n", "the axial stiffness EA in N (> 0)");
   p.EI_flat = s.number("EI_flatwise_nm2", "the flatwise bending stiffness in N m^2 (> 0)");
@@ -187,19 +191,20 @@ section::SectionProperties read_direct(const Node& s) {
   p.mass = s.number("mass_per_length_kg_m", "the mass per length in kg/m (> 0)");
   p.x_alpha = s.number_or("mass_offset_xalpha", 0.0, "an offset in semichords");
   p.x_n = s.number_or("neutral_offset_xn", 0.0, "an offset in semichords");
-  p.r_alpha = s.number("radius_of_gyration_m",
-                       "the polar mass radius of gyration about the mass centre in metres") /
-              p.semichord();
+  d.radius_of_gyration = s.number(
+      "radius_of_gyration_m", "the polar mass radius of gyration about the mass centre in metres");
   p.lambda = s.number("lambda", "the inertia ratio I_yy/I_alpha in [0, 1)");
   p.d0 = s.number_or("ea_ac_distance_m", 0.0, "a distance in metres");
   p.youngs_modulus =
       s.non_negative_or("youngs_modulus_pa", 0.0, "Young's modulus for stresses in Pa");
-  p.x_te = s.number_or("trailing_edge_offset_m", p.d0 - 0.75 * p.chord,
-                       "the trailing-edge position along e2 from the elastic axis in metres");
-  return p;
+  if (s.has("trailing_edge_offset_m")) {
+    d.x_te = s.number("trailing_edge_offset_m",
+                      "the trailing-edge position along e2 from the elastic axis in metres");
+  }
+  return d;
 }
 
-section::SectionProperties read_section_spec(const Node& s, nlohmann::json& info) {
+section::SectionSpec read_section_spec(const Node& s) {
   const std::string type = s.choice_or("type", "", {"naca_shell", "direct"});
   std::vector<std::string> keys{"type", "overrides", "s_over_length"};
   if (type == "naca_shell") {
@@ -211,9 +216,11 @@ section::SectionProperties read_section_spec(const Node& s, nlohmann::json& info
     keys.insert(keys.end(), kPropertyKeys.begin(), kPropertyKeys.end());
   }
   s.expect_keys(keys);
-  section::SectionProperties p;
+  section::SectionSpec out;
+  out.where = s.path();
   if (type == "naca_shell") {
-    section::NacaShellSpec spec;
+    out.kind = section::SectionSpec::Kind::kNacaShell;
+    section::NacaShellSpec& spec = out.shell;
     spec.chord = s.positive("chord_m", "the chord in metres (> 0)");
     spec.thickness_ratio =
         s.positive("thickness_ratio", "the thickness over chord, e.g. 0.15 for NACA 0015");
@@ -247,49 +254,50 @@ section::SectionProperties read_section_spec(const Node& s, nlohmann::json& info
         s.positive_or("flatwise_stiffness_factor", 1.0, "a positive factor on EI_flatwise");
     spec.panels_per_surface = s.integer_or("panels_per_surface", spec.panels_per_surface,
                                            "an integer number of panels (>= 16)");
-    const section::NacaShellResult res = section::compute_naca_shell(spec, s.path());
-    p = res.props;
-    info["type"] = "naca_shell";
-    info["material"] = spec.material.name;
-    info["yield_stress_pa"] = spec.material.yield_stress;
-    info["wall_area_m2"] = res.walls.area;
-    info["shear_centre_x_over_c"] = res.walls.xi_shear_centre / spec.chord;
-    info["centroid_x_over_c"] = res.walls.xi_centroid / spec.chord;
-    info["computed"] = to_json(p);
   } else if (type == "direct") {
-    p = read_direct(s);
-    info["type"] = "direct";
+    out.kind = section::SectionSpec::Kind::kDirect;
+    out.direct = read_direct(s);
   } else {
     s.text("type", "naca_shell or direct");
   }
   if (auto o = s.optional_child("overrides")) {
-    apply_overrides(*o, p);
-    info["overrides_applied"] = true;
+    out.overrides = read_overrides(*o);
   }
   s.finish();
-  section::validate(p, s.path());
-  info["used"] = to_json(p);
-  return p;
+  return out;
 }
 
-section::SectionTable read_sections(const Node& s, nlohmann::json& info) {
-  if (!s.has("stations")) {
-    return section::SectionTable({{0.0, read_section_spec(s, info)}});
-  }
+std::vector<section::SectionSpec> read_sections(const Node& s) {
+  if (!s.has("stations")) return {read_section_spec(s)};
   s.expect_keys({"stations"});
-  std::vector<section::SectionTable::Station> st;
-  info = nlohmann::json::array();
+  std::vector<section::SectionSpec> st;
   for (const Node& n : s.child("stations").elements()) {
-    section::SectionTable::Station station;
-    station.s_over_l = n.number("s_over_length", "the station position s/l in [0, 1]");
-    nlohmann::json one;
-    station.props = read_section_spec(n, one);
-    one["s_over_length"] = station.s_over_l;
-    info.push_back(one);
-    st.push_back(station);
+    const double s_over_l = n.number("s_over_length", "the station position s/l in [0, 1]");
+    section::SectionSpec spec = read_section_spec(n);
+    spec.s_over_l = s_over_l;
+    st.push_back(std::move(spec));
   }
   s.finish();
-  return section::SectionTable(std::move(st));
+  return st;
+}
+
+/// What a station's input was and what it gave (for summaries).
+nlohmann::json section_summary(const section::SectionSpec& spec, const section::BuiltSection& b) {
+  nlohmann::json info;
+  if (spec.kind == section::SectionSpec::Kind::kNacaShell) {
+    info["type"] = "naca_shell";
+    info["material"] = spec.shell.material.name;
+    info["yield_stress_pa"] = spec.shell.material.yield_stress;
+    info["wall_area_m2"] = b.walls->area;
+    info["shear_centre_x_over_c"] = b.walls->xi_shear_centre / spec.shell.chord;
+    info["centroid_x_over_c"] = b.walls->xi_centroid / spec.shell.chord;
+    info["computed"] = to_json(b.computed);
+  } else {
+    info["type"] = "direct";
+  }
+  if (spec.overrides.any()) info["overrides_applied"] = true;
+  info["used"] = to_json(b.props);
+  return info;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -320,15 +328,14 @@ ModalConfig read_modal(const std::optional<Node>& m) {
   if (!m) return c;
   m->expect_keys({"modes", "rpm_min", "rpm_max", "rpm_step", "coriolis", "stiffening", "softening",
                   "extra_modes", "resonance_margin_percent", "harmonics"});
-  auto& cs = c.campbell;
-  cs.modal.modes = m->integer_or("modes", 10, "an integer number of modes (>= 1)");
-  cs.rpm_min = m->number_or("rpm_min", cs.rpm_min, "a rotor speed in rpm (>= 0)");
-  cs.rpm_max = m->number_or("rpm_max", cs.rpm_max, "a rotor speed in rpm");
-  cs.rpm_step = m->number_or("rpm_step", cs.rpm_step, "a speed step in rpm (> 0)");
-  cs.modal.coriolis = m->boolean_or("coriolis", true);
-  cs.modal.terms.stiffening = m->boolean_or("stiffening", true);
-  cs.modal.terms.softening = m->boolean_or("softening", true);
-  cs.extra_modes = m->integer_or("extra_modes", cs.extra_modes, "an integer (>= 0)");
+  c.modal.modes = m->integer_or("modes", 10, "an integer number of modes (>= 1)");
+  c.rpm_min = m->number_or("rpm_min", c.rpm_min, "a rotor speed in rpm (>= 0)");
+  c.rpm_max = m->number_or("rpm_max", c.rpm_max, "a rotor speed in rpm");
+  c.rpm_step = m->number_or("rpm_step", c.rpm_step, "a speed step in rpm (> 0)");
+  c.modal.coriolis = m->boolean_or("coriolis", true);
+  c.modal.terms.stiffening = m->boolean_or("stiffening", true);
+  c.modal.terms.softening = m->boolean_or("softening", true);
+  c.extra_modes = m->integer_or("extra_modes", c.extra_modes, "an integer (>= 0)");
   c.resonance_margin_percent =
       m->non_negative_or("resonance_margin_percent", 10.0, "a margin in percent (>= 0)");
   c.harmonics = m->integer_or("harmonics", 6, "the highest nP harmonic to check (>= 1)");
@@ -378,8 +385,7 @@ std::string resolve_data_file(const std::string& key, const std::string& name,
                        "; set --data-dir or VAWT_DATA_DIR for a data folder)");
 }
 
-AeroConfig read_aero(const std::optional<Node>& a, const Case& c, const std::string& file,
-                     const LoadOptions& opt) {
+AeroConfig read_aero(const std::optional<Node>& a, const Case& c) {
   AeroConfig out;
   if (!a) return out;
   out.present = true;
@@ -390,14 +396,11 @@ AeroConfig read_aero(const std::optional<Node>& a, const Case& c, const std::str
   aero::AeroParams& p = out.params;
   p.path = c.path;
   p.blades = c.blades;
-  out.airfoil_file = resolve_data_file(a->path() + ".airfoil",
-                                       a->text("airfoil", "an airfoil table file name"), file, opt);
-  auto table = std::make_shared<aero::AirfoilTable>(aero::load_airfoil(out.airfoil_file));
+  out.airfoil = a->text("airfoil", "an airfoil table file name");
   if (a->has("airfoil_reynolds")) {
-    table->override_reynolds(
-        a->positive("airfoil_reynolds", "the Reynolds number of a single-table file"));
+    out.airfoil_reynolds =
+        a->positive("airfoil_reynolds", "the Reynolds number of a single-table file");
   }
-  p.airfoil = table;
   const double section_chord = c.has_section ? c.sections.at(0.5).chord : 0.0;
   p.chord = section_chord > 0.0
                 ? a->positive_or("chord_m", section_chord, "the chord in metres (> 0)")
@@ -479,11 +482,12 @@ TransientConfig read_transient(const std::optional<Node>& t) {
     for (const Node& n : sn->elements())
       out.snapshots_deg.push_back(n.as_number("an azimuth in degrees"));
   }
-  out.substeps = t->integer_or("substeps", out.substeps, "structural steps per aerodynamic step");
-  if (out.substeps < 1) {
-    throw InputError(t->path() + ".substeps", std::to_string(out.substeps), "at least 1");
+  auto& cs = out.coupling;
+  cs.substeps = t->integer_or("substeps", cs.substeps, "structural steps per aerodynamic step");
+  if (cs.substeps < 1) {
+    throw InputError(t->path() + ".substeps", std::to_string(cs.substeps), "at least 1");
   }
-  out.damping_ratio = t->non_negative_or("damping_ratio", out.damping_ratio, "a ratio >= 0");
+  cs.damping_ratio = t->non_negative_or("damping_ratio", cs.damping_ratio, "a ratio >= 0");
   out.damping_mode = t->integer_or("damping_mode", out.damping_mode, "a mode number >= 1");
   if (out.damping_mode < 1) {
     throw InputError(t->path() + ".damping_mode", std::to_string(out.damping_mode), "at least 1");
@@ -498,9 +502,16 @@ TransientConfig read_transient(const std::optional<Node>& t) {
     throw InputError(t->path() + ".transient_revs", std::to_string(out.transient_revs),
                      "0 or more revolutions");
   }
-  out.start_static = t->choice_or("initial_state", "static", {"static", "zero"}) == "static";
+  cs.initial = t->choice_or("initial_state", "static", {"static", "zero"}) == "static"
+                   ? coupling::InitialState::kStatic
+                   : coupling::InitialState::kZero;
   t->finish();
   return out;
+}
+
+/// U = R_max Omega / tsr [m/s].
+double wind_for_tsr(const Case& c, double tsr) {
+  return c.path->max_radius() * rotor_speed(c) / tsr;
 }
 
 Case read_case(const Node& root, const std::string& file, const LoadOptions& opt) {
@@ -522,20 +533,29 @@ Case read_case(const Node& root, const std::string& file, const LoadOptions& opt
                      "a rotor speed >= 0 rpm");
   }
   rotor.finish();
-  c.path = with_file(file, [&] { return read_geometry(root.child("geometry")); });
+  c.path_spec = with_file(file, [&] { return read_geometry(root.child("geometry")); });
+  c.path = with_file(file, [&] { return geometry::make_path(c.path_spec); });
   if (root.has("section")) {
     c.has_section = true;
-    c.sections =
-        with_file(file, [&] { return read_sections(root.child("section"), c.section_info); });
+    c.section_specs = with_file(file, [&] { return read_sections(root.child("section")); });
+    c.section_stations = root.child("section").has("stations");
+    with_file(file, [&] { build_sections(c); });
   } else {
     root.ignore("section");
   }
   c.beam = read_structure(root.optional_child("structure"));
   c.modal = read_modal(root.optional_child("modal"));
-  c.aero = with_file(file, [&] { return read_aero(root.optional_child("aero"), c, file, opt); });
+  c.aero = with_file(file, [&] { return read_aero(root.optional_child("aero"), c); });
   c.wind = with_file(file, [&] { return read_wind(root.optional_child("wind")); });
   c.transient = with_file(file, [&] { return read_transient(root.optional_child("transient")); });
   root.finish();
+  c.data_dir = opt.data_dir;
+  // the config's own operating point (the command line may replace it: apply_overrides)
+  if (c.wind.wind_speed_mps > 0.0) {
+    c.wind_speeds = {c.wind.wind_speed_mps};
+  } else if (c.wind.tsr > 0.0 && c.rotor_speed_rpm > 0.0) {
+    c.wind_speeds = {wind_for_tsr(c, c.wind.tsr)};
+  }
   return c;
 }
 
@@ -543,32 +563,256 @@ Case read_case(const Node& root, const std::string& file, const LoadOptions& opt
 
 void validate_modal(const ModalConfig& m,
                     const std::function<std::string(const std::string&)>& name_of) {
-  const auto& cs = m.campbell;
-  if (cs.modal.modes < 1) {
-    throw InputError(name_of("modes"), std::to_string(cs.modal.modes), "at least 1 mode");
+  if (m.modal.modes < 1) {
+    throw InputError(name_of("modes"), std::to_string(m.modal.modes), "at least 1 mode");
   }
-  if (!(cs.rpm_min >= 0.0)) {
-    throw InputError(name_of("rpm_min"), format_number(cs.rpm_min), "a rotor speed >= 0 rpm");
+  if (!(m.rpm_min >= 0.0)) {
+    throw InputError(name_of("rpm_min"), format_number(m.rpm_min), "a rotor speed >= 0 rpm");
   }
-  if (!(cs.rpm_step > 0.0)) {
-    throw InputError(name_of("rpm_step"), format_number(cs.rpm_step),
+  if (!(m.rpm_step > 0.0)) {
+    throw InputError(name_of("rpm_step"), format_number(m.rpm_step),
                      "a positive speed step in rpm");
   }
-  if (!(cs.rpm_max >= cs.rpm_min)) {
-    throw InputError(name_of("rpm_max"), format_number(cs.rpm_max),
+  if (!(m.rpm_max >= m.rpm_min)) {
+    throw InputError(name_of("rpm_max"), format_number(m.rpm_max),
                      "a speed no lower than " + name_of("rpm_min") + " = " +
-                         format_number(cs.rpm_min) + " rpm (the range is inverted)");
+                         format_number(m.rpm_min) + " rpm (the range is inverted)");
   }
-  if ((cs.rpm_max - cs.rpm_min) / cs.rpm_step > 100000.0) {
-    throw InputError(name_of("rpm_step"), format_number(cs.rpm_step),
+  if ((m.rpm_max - m.rpm_min) / m.rpm_step > 100000.0) {
+    throw InputError(name_of("rpm_step"), format_number(m.rpm_step),
                      "a step giving at most 100000 speeds");
   }
-  if (cs.extra_modes < 0) {
-    throw InputError(name_of("extra_modes"), std::to_string(cs.extra_modes), "an integer >= 0");
+  if (m.extra_modes < 0) {
+    throw InputError(name_of("extra_modes"), std::to_string(m.extra_modes), "an integer >= 0");
   }
   if (m.harmonics < 1) {
     throw InputError(name_of("harmonics"), std::to_string(m.harmonics), "at least 1");
   }
+}
+
+std::vector<double> ModalConfig::rpm_speeds() const {
+  return modal::sweep_speeds(rpm_min, rpm_max, rpm_step);
+}
+
+modal::CampbellSettings ModalConfig::campbell() const {
+  modal::CampbellSettings cs;
+  for (double rpm : rpm_speeds())
+    cs.rotor_speeds.push_back(core::rpm_to_rad_s(rpm));
+  cs.modal = modal;
+  cs.extra_modes = extra_modes;
+  cs.dense = dense;
+  cs.threads = threads;
+  return cs;
+}
+
+double rotor_speed(const Case& c) {
+  return core::rpm_to_rad_s(c.rotor_speed_rpm);
+}
+
+core::OperatingPoint operating_point(const Case& c, double wind_speed) {
+  const double omega = rotor_speed(c);
+  return {
+      omega, wind_speed,
+      omega > 0.0 ? core::time_step(omega, c.transient.steps_per_rev) : c.transient.time_step_s};
+}
+
+long step_count(const Case& c) {
+  if (rotor_speed(c) > 0.0) return static_cast<long>(c.transient.revs) * c.transient.steps_per_rev;
+  return static_cast<long>(std::ceil(c.transient.duration_s / c.transient.time_step_s));
+}
+
+std::vector<double> parse_list(const std::string& text, const std::string& flag) {
+  std::vector<double> out;
+  auto number = [&](const std::string& s) {
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (s.empty() || *end != '\0' || !(v > 0.0)) {
+      throw InputError(flag, text, "A:B:STEP or a comma-separated list of positive values");
+    }
+    return v;
+  };
+  if (text.find(':') != std::string::npos) {
+    std::stringstream ss(text);
+    std::string a, b, c;
+    std::getline(ss, a, ':');
+    std::getline(ss, b, ':');
+    std::getline(ss, c, ':');
+    const double lo = number(a), hi = number(b), step = number(c);
+    if (hi < lo) throw InputError(flag, text, "A <= B in A:B:STEP");
+    for (int k = 0; lo + k * step <= hi * (1 + 1e-12); ++k)
+      out.push_back(lo + k * step);
+  } else {
+    std::stringstream ss(text);
+    std::string item;
+    while (std::getline(ss, item, ','))
+      out.push_back(number(item));
+  }
+  if (out.empty() || out.size() > 200) {
+    throw InputError(flag, text, "between 1 and 200 values");
+  }
+  return out;
+}
+
+void apply_overrides(Case& c, const Overrides& o) {
+  // structure and modal sweep
+  ModalConfig& m = c.modal;
+  if (o.rpm_min) m.rpm_min = *o.rpm_min;
+  if (o.rpm_max) m.rpm_max = *o.rpm_max;
+  if (o.rpm_step) m.rpm_step = *o.rpm_step;
+  if (o.modes) m.modal.modes = *o.modes;
+  if (o.mesh_elements) {
+    if (*o.mesh_elements < 2) {
+      throw InputError("--mesh-elements", std::to_string(*o.mesh_elements), "at least 2 elements");
+    }
+    c.beam.elements = *o.mesh_elements;
+  }
+  if (o.threads) {
+    if (*o.threads < 1) throw InputError("--threads", std::to_string(*o.threads), "at least 1");
+    m.threads = *o.threads;
+    c.aero.params.threads = *o.threads;
+  }
+  if (o.no_coriolis) m.modal.coriolis = false;
+  if (o.no_stiffening) m.modal.terms.stiffening = false;
+  if (o.no_softening) m.modal.terms.softening = false;
+  if (o.no_mass_offset) c.beam.mass_offset = false;
+  if (o.dense) m.dense = true;
+  validate_modal(m, [&](const std::string& key) -> std::string {
+    if (key == "rpm_min" && o.rpm_min) return "--rpm-min";
+    if (key == "rpm_max" && o.rpm_max) return "--rpm-max";
+    if (key == "rpm_step" && o.rpm_step) return "--rpm-step";
+    if (key == "modes" && o.modes) return "--modes";
+    return c.config_path + ": modal." + key;
+  });
+
+  // time stepping and the aerodynamic mesh
+  if (o.revs) {
+    if (*o.revs < 1) throw InputError("--revs", std::to_string(*o.revs), "at least 1");
+    c.transient.revs = *o.revs;
+  }
+  if (o.steps_per_rev) {
+    if (*o.steps_per_rev < 1) {
+      throw InputError("--steps-per-rev", std::to_string(*o.steps_per_rev),
+                       "at least 1 (a positive time step)");
+    }
+    c.transient.steps_per_rev = *o.steps_per_rev;
+  }
+  if (o.aero_elements) {
+    if (*o.aero_elements < 1) {
+      throw InputError("--elements", std::to_string(*o.aero_elements), "at least 1");
+    }
+    c.aero.params.elements = *o.aero_elements;
+  }
+  if (o.substeps) {
+    if (*o.substeps < 1) throw InputError("--substeps", std::to_string(*o.substeps), "at least 1");
+    c.transient.coupling.substeps = *o.substeps;
+  }
+
+  // operating points
+  const int given = (o.tsr ? 1 : 0) + (o.wind_speed_mps ? 1 : 0) + (o.wind_speed_mph ? 1 : 0) +
+                    (o.tsr_sweep.empty() ? 0 : 1) + (o.wind_sweep_mps.empty() ? 0 : 1) +
+                    (o.wind_sweep_mph.empty() ? 0 : 1);
+  if (given > 1) {
+    throw InputError(
+        "--tsr, --wind-speed, --wind-speed-mph, --tsr-sweep, --wind-speed-sweep, "
+        "--wind-speed-sweep-mph",
+        std::to_string(given) + " given", "at most one of them");
+  }
+  auto check_rotating = [&](const char* flag) {
+    if (!(rotor_speed(c) > 0.0)) {
+      throw InputError(flag, "", "a rotating rotor (rotor.rotor_speed_rpm > 0) for a TSR");
+    }
+  };
+  if (!o.tsr_sweep.empty()) {
+    check_rotating("--tsr-sweep");
+    c.wind_speeds.clear();
+    for (double t : o.tsr_sweep)
+      c.wind_speeds.push_back(wind_for_tsr(c, t));
+  } else if (!o.wind_sweep_mps.empty()) {
+    c.wind_speeds = o.wind_sweep_mps;
+  } else if (!o.wind_sweep_mph.empty()) {
+    c.wind_speeds.clear();
+    for (double u : o.wind_sweep_mph)
+      c.wind_speeds.push_back(core::mph_to_mps(u));
+  } else if (o.tsr) {
+    check_rotating("--tsr");
+    if (!(*o.tsr > 0.0)) throw InputError("--tsr", format_number(*o.tsr), "a positive TSR");
+    c.wind_speeds = {wind_for_tsr(c, *o.tsr)};
+  } else if (o.wind_speed_mps || o.wind_speed_mph) {
+    const double u = o.wind_speed_mps ? *o.wind_speed_mps : core::mph_to_mps(*o.wind_speed_mph);
+    if (!(u > 0.0)) {
+      throw InputError(o.wind_speed_mps ? "--wind-speed" : "--wind-speed-mph",
+                       format_number(o.wind_speed_mps ? *o.wind_speed_mps : *o.wind_speed_mph),
+                       "a positive speed");
+    }
+    c.wind_speeds = {u};
+  }
+}
+
+void validate_transient(const Case& c, bool elastic) {
+  if (!c.aero.present) {
+    throw InputError(c.config_path + ": aero", "",
+                     "an aero section (airfoil table, elements) for the aerodynamic run");
+  }
+  for (double st : c.transient.stations) {
+    if (!(st >= 0.0 && st <= 1.0)) {
+      throw InputError(c.config_path + ": transient.stations_s_over_length", format_number(st),
+                       "stations s/l in [0, 1]");
+    }
+  }
+  const double omega = rotor_speed(c);
+  if (c.wind_speeds.empty()) {
+    if (c.wind.tsr > 0.0 && !(omega > 0.0)) {
+      throw InputError("wind.tsr", "", "a rotating rotor (rotor.rotor_speed_rpm > 0) for a TSR");
+    }
+    throw InputError(c.config_path + ": wind", "",
+                     "a wind section (wind_speed_mps or tsr), or --tsr / --wind-speed");
+  }
+  if (!(omega > 0.0)) {
+    if (!(c.transient.time_step_s > 0.0)) {
+      throw InputError(c.config_path + ": transient.time_step_s",
+                       format_number(c.transient.time_step_s),
+                       "a positive time step in seconds for a rotor at rest");
+    }
+    if (!(c.transient.duration_s > 0.0)) {
+      throw InputError(c.config_path + ": transient.duration_s",
+                       format_number(c.transient.duration_s),
+                       "a positive duration in seconds for a rotor at rest");
+    }
+  }
+  if (elastic) {
+    if (!c.has_section) {
+      throw InputError(c.config_path + ": section", "",
+                       "the blade's section for the aeroelastic run (or pass --rigid)");
+    }
+    if (!(omega > 0.0)) {
+      throw InputError(c.config_path + ": rotor.rotor_speed_rpm", "0",
+                       "a rotating rotor for the aeroelastic run");
+    }
+  }
+}
+
+std::string resolve_airfoil(const Case& c) {
+  LoadOptions opt;
+  opt.data_dir = c.data_dir;
+  return resolve_data_file("aero.airfoil", c.aero.airfoil, c.config_path, opt);
+}
+
+void build_sections(Case& c) {
+  std::vector<section::SectionTable::Station> st;
+  nlohmann::json info = c.section_stations ? nlohmann::json::array() : nlohmann::json();
+  for (const section::SectionSpec& spec : c.section_specs) {
+    const section::BuiltSection b = section::build_section(spec);
+    st.push_back({spec.s_over_l, b.props});
+    nlohmann::json one = section_summary(spec, b);
+    if (info.is_array()) {
+      one["s_over_length"] = spec.s_over_l;
+      info.push_back(one);
+    } else {
+      info = one;
+    }
+  }
+  c.sections = section::SectionTable(std::move(st));
+  c.section_info = info;
 }
 
 Case load_case(const std::string& config_path, const LoadOptions& options) {

@@ -1,35 +1,64 @@
 #pragma once
 /// \file
 /// A vawt case read from a YAML config (see README "Config reference"): rotor, blade path,
-/// sections, structural options and modal-analysis settings. Every module's Params are built here
-/// (the glue, like OpenFAST's), so modules never parse configs themselves.
+/// sections, structural options, modal-analysis settings, aerodynamics, wind and time stepping.
+/// Every module's Params are built here (the glue, like OpenFAST's), so modules never parse
+/// configs themselves; io sees only the Params headers of the engines, never the engines.
+///
+/// What the user wrote is validated here, once: the config keys by load_case and the tools'
+/// command-line options by apply_overrides (one function for all three tools), each error naming
+/// the key or flag. The operating point (rotor speed in rad/s, time step, wind) is built once, by
+/// operating_point(), from the validated case.
+///
+/// Data files are not read here: the aero section's airfoil table is resolved and loaded by the
+/// driver that needs it (resolve_airfoil), so a modal run never touches it.
 ///
 /// Usage:
 ///   vawt::io::Case c = vawt::io::load_case("configs/sandia-17m.yaml");
-///   vawt::beam::BeamModel model = vawt::beam::build_beam_model(c.path, c.sections, c.beam);
+///   vawt::io::apply_overrides(c, overrides);
+///   vawt::core::OperatingPoint op = vawt::io::operating_point(c, c.wind_speed());
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <vector>
 
-#include "aero/vortex_model.hpp"
-#include "beam/beam_model.hpp"
+#include "aero/params.hpp"
+#include "beam/params.hpp"
+#include "core/operating_point.hpp"
+#include "coupling/params.hpp"
 #include "geometry/blade_path.hpp"
-#include "modal/campbell.hpp"
+#include "modal/settings.hpp"
 #include "section/properties.hpp"
+#include "section/spec.hpp"
 
 namespace vawt::io {
 
+/// Modal settings (config section "modal"): the sweep as the user gives it, in rpm.
 struct ModalConfig {
-  modal::CampbellSettings campbell;      ///< speed range, modes, switches
+  double rpm_min = 0.0;                  ///< first rotor speed of the sweep [rpm]
+  double rpm_max = 120.0;                ///< last rotor speed [rpm]
+  double rpm_step = 1.0;                 ///< speed step [rpm]
+  modal::ModalSettings modal;            ///< modal.modes = number of tracked modes; switches
+  int extra_modes = 2;                   ///< solved above the tracked set [-]
+  bool dense = false;                    ///< dense reference solver (--dense)
+  int threads = 0;                       ///< OpenMP threads of the sweep (0: default)
   double resonance_margin_percent = 10;  ///< flag modes closer than this to a harmonic [%]
   int harmonics = 6;                     ///< nP harmonics checked, n = 1..harmonics [-]
+
+  /// The sweep's speeds [rpm], rpm_min to rpm_max by rpm_step.
+  std::vector<double> rpm_speeds() const;
+  /// The engine's settings: the same speeds in rad/s.
+  modal::CampbellSettings campbell() const;
 };
 
 /// Aerodynamic model settings (config section "aero").
 struct AeroConfig {
-  bool present = false;      ///< the config has an "aero" section
-  aero::AeroParams params;   ///< everything but the operating point; path and blades filled in
-  std::string airfoil_file;  ///< the table read (resolved path)
+  bool present = false;           ///< the config has an "aero" section
+  aero::AeroParams params;        ///< everything but the operating point and the airfoil table (the
+                                  ///< driver loads it: resolve_airfoil); path and blades filled in
+  std::string airfoil;            ///< the table's file name as written (aero.airfoil)
+  double airfoil_reynolds = 0.0;  ///< Re of a single-table file (aero.airfoil_reynolds; 0: none)
 };
 
 /// Free stream (config section "wind"): a wind speed or a tip-speed ratio at the rotor speed.
@@ -47,28 +76,34 @@ struct TransientConfig {
   std::vector<double> stations = {0.5};  ///< s/l of the stations written to elements.csv [-]
   std::vector<double> snapshots_deg;     ///< azimuths (cumulative) of wake snapshots [deg]
   // aeroelastic run only
-  int substeps = 10;                        ///< structural steps per aerodynamic step [-]
-  double damping_ratio = 0.05;              ///< stiffness-proportional damping ratio [-]
-  int damping_mode = 10;                    ///< ... reached at this mode's frequency [-]
+  coupling::CouplingSettings coupling;  ///< substeps, damping ratio, initial state (the damping's
+                                        ///< reference frequency is the driver's: damping_mode)
+  int damping_mode = 10;                ///< the damping ratio is reached at this mode [-]
   std::vector<double> stress_azimuths_deg;  ///< cumulative azimuths of stress_along_blade.csv [deg]
   int transient_revs = 3;                   ///< start-up revolutions left out of statistics [-]
-  bool start_static = true;  ///< start from the static centrifugal solution (false: from zero)
 };
 
 struct Case {
-  std::string name;              ///< case name (config "name", default the file stem)
-  std::string config_path;       ///< the file read
-  int blades = 2;                ///< number of blades [-]
-  double rotor_speed_rpm = 0.0;  ///< operating rotor speed [rpm]
-  geometry::BladePathPtr path;
-  bool has_section = false;  ///< a "section" was given (the structure needs one)
-  section::SectionTable sections;
+  std::string name;               ///< case name (config "name", default the file stem)
+  std::string config_path;        ///< the file read
+  int blades = 2;                 ///< number of blades [-]
+  double rotor_speed_rpm = 0.0;   ///< operating rotor speed [rpm]
+  geometry::PathSpec path_spec;   ///< the blade shape as given
+  geometry::BladePathPtr path;    ///< made from path_spec
+  bool has_section = false;       ///< a "section" was given (the structure needs one)
+  bool section_stations = false;  ///< given as "stations" (else one uniform section)
+  std::vector<section::SectionSpec> section_specs;  ///< the stations as given
+  section::SectionTable sections;                   ///< built from section_specs
   nlohmann::json section_info;  ///< what the section input was and what it gave (for summaries)
   beam::BeamOptions beam;
   ModalConfig modal;
   AeroConfig aero;
   WindConfig wind;
   TransientConfig transient;
+  std::string data_dir;  ///< where relative data files are looked for (LoadOptions::data_dir)
+  /// The operating points' wind speeds [m/s] (the wind section, or the command line's --tsr,
+  /// --wind-speed or a sweep: apply_overrides); empty: none given.
+  std::vector<double> wind_speeds;
 };
 
 struct LoadOptions {
@@ -84,11 +119,60 @@ Case load_case(const std::string& config_path, const LoadOptions& options = {});
 Case load_case_from_string(const std::string& yaml, const std::string& name,
                            const LoadOptions& options = {});
 
-/// Checks the modal settings (after command-line overrides): rpm range ascending and non-negative,
-/// positive step, at least one mode. `name_of` turns a key of the modal section ("rpm_max") into
-/// the name used in messages (a key path, or the command-line flag that set it).
+/// Checks the modal settings: rpm range ascending and non-negative, positive step, at least one
+/// mode. `name_of` turns a key of the modal section ("rpm_max") into the name used in messages
+/// (a key path, or the command-line flag that set it).
 void validate_modal(const ModalConfig& m,
                     const std::function<std::string(const std::string&)>& name_of);
+
+/// The command-line options the tools share, one field per flag (unset: the config's value).
+struct Overrides {
+  // structure and modal sweep (vawt-modal)
+  std::optional<double> rpm_min, rpm_max, rpm_step;  ///< --rpm-min, --rpm-max, --rpm-step [rpm]
+  std::optional<int> modes;                          ///< --modes
+  std::optional<int> mesh_elements;                  ///< --mesh-elements
+  bool no_coriolis = false, no_stiffening = false, no_softening = false;
+  bool no_mass_offset = false, dense = false;
+  // operating point and time stepping (vawt-transient)
+  std::optional<double> tsr;               ///< --tsr [-]
+  std::optional<double> wind_speed_mps;    ///< --wind-speed [m/s]
+  std::optional<double> wind_speed_mph;    ///< --wind-speed-mph [mph]
+  std::vector<double> tsr_sweep;           ///< --tsr-sweep [-]
+  std::vector<double> wind_sweep_mps;      ///< --wind-speed-sweep [m/s]
+  std::vector<double> wind_sweep_mph;      ///< --wind-speed-sweep-mph [mph]
+  std::optional<int> revs, steps_per_rev;  ///< --revs, --steps-per-rev
+  std::optional<int> aero_elements;        ///< --elements
+  std::optional<int> substeps;             ///< --substeps
+  std::optional<int> threads;              ///< --threads (the sweep's or the wake's)
+};
+
+/// Applies the command-line options to the case and validates them (core::InputError naming the
+/// flag, the value and what was expected); fills Case::wind_speeds from the options or the
+/// config's wind section.
+void apply_overrides(Case& c, const Overrides& o);
+
+/// "A:B:STEP" or "X,Y,Z" (positive values, 1 to 200 of them); InputError naming `flag`.
+std::vector<double> parse_list(const std::string& text, const std::string& flag);
+
+/// The rotor speed Omega [rad/s] of the case (rotor.rotor_speed_rpm).
+double rotor_speed(const Case& c);
+/// The operating point at one of the case's wind speeds [m/s]: Omega, the wind, and the time
+/// step, 2 pi / (Omega steps_per_rev) for a rotating rotor or transient.time_step_s at rest.
+core::OperatingPoint operating_point(const Case& c, double wind_speed);
+/// Aerodynamic steps of a run: revs x steps_per_rev, or ceil(duration / time step) at rest.
+long step_count(const Case& c);
+/// Checks that the case can run the transient: an aero section, a wind speed, valid stepping,
+/// stations in [0, 1] (InputError naming the key); `elastic`: a section and a rotating rotor too.
+void validate_transient(const Case& c, bool elastic);
+
+/// The airfoil table's file: absolute, relative to the config's folder, or relative to the data
+/// directory (LoadOptions::data_dir, else $VAWT_DATA_DIR). InputError naming aero.airfoil and the
+/// places looked in if it does not exist.
+std::string resolve_airfoil(const Case& c);
+
+/// Builds Case::sections and Case::section_info from Case::section_specs (core::InputError naming
+/// the station's key path for a bad section).
+void build_sections(Case& c);
 
 /// Section properties as JSON (SI units in the key names).
 nlohmann::json to_json(const section::SectionProperties& p);

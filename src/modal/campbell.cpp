@@ -15,14 +15,6 @@
 
 namespace vawt::modal {
 
-std::vector<double> sweep_speeds(double rpm_min, double rpm_max, double rpm_step) {
-  std::vector<double> out;
-  const auto n = static_cast<long>(std::floor((rpm_max - rpm_min) / rpm_step + 1e-9));
-  for (long k = 0; k <= n; ++k)
-    out.push_back(rpm_min + static_cast<double>(k) * rpm_step);
-  return out;
-}
-
 namespace {
 /// M x for a complex x on the interior (D) dofs, with the real sparse M.
 Eigen::VectorXcd mass_times(const beam::BeamModel& model, const Eigen::VectorXcd& x_full) {
@@ -107,10 +99,10 @@ ModeLabel label_mode(const beam::BeamModel& model, const Eigen::VectorXcd& shape
 
 CampbellResult campbell_sweep(const beam::BeamModel& model, const CampbellSettings& settings) {
   CampbellResult out;
-  out.rpm = sweep_speeds(settings.rpm_min, settings.rpm_max, settings.rpm_step);
-  const auto ns = static_cast<long>(out.rpm.size());
-  std::vector<ModalResult> results(out.rpm.size());
-  std::vector<std::vector<std::string>> labels(out.rpm.size());
+  out.rotor_speed = settings.rotor_speeds;
+  const auto ns = static_cast<long>(out.rotor_speed.size());
+  std::vector<ModalResult> results(out.rotor_speed.size());
+  std::vector<std::vector<std::string>> labels(out.rotor_speed.size());
   ModalSettings ms = settings.modal;
   ms.modes = settings.modal.modes + settings.extra_modes;
 
@@ -127,7 +119,7 @@ CampbellResult campbell_sweep(const beam::BeamModel& model, const CampbellSettin
 #endif
     for (long k = 0; k < ns; ++k) {
       try {
-        const double omega = core::rpm_to_rad_s(out.rpm[static_cast<std::size_t>(k)]);
+        const double omega = out.rotor_speed[static_cast<std::size_t>(k)];
         ModalResult& r = results[static_cast<std::size_t>(k)];
         r = settings.dense ? solve_dense(model, omega, ms) : solver->solve(omega, ms);
         for (const Mode& m : r.modes) {

@@ -15,7 +15,8 @@
 /// rotations are pseudovectors).
 ///
 /// Usage:
-///   vawt::modal::CampbellSettings cs; cs.rpm_min = 0; cs.rpm_max = 120; cs.rpm_step = 1;
+///   vawt::modal::CampbellSettings cs;
+///   cs.rotor_speeds = vawt::modal::sweep_speeds(0.0, 12.0, 0.1);  // [rad/s]
 ///   vawt::modal::CampbellResult res = vawt::modal::campbell_sweep(model, cs);
 #include <string>
 #include <vector>
@@ -23,16 +24,6 @@
 #include "modal/eigen_solver.hpp"
 
 namespace vawt::modal {
-
-struct CampbellSettings {
-  double rpm_min = 0.0;    ///< first rotor speed [rpm]
-  double rpm_max = 120.0;  ///< last rotor speed [rpm]
-  double rpm_step = 1.0;   ///< speed step [rpm]
-  ModalSettings modal;     ///< modal.modes = number of tracked modes
-  int extra_modes = 2;     ///< solved above the tracked set to follow crossings [-]
-  bool dense = false;      ///< use the dense reference solver (small meshes only)
-  int threads = 0;         ///< OpenMP threads for the speed loop (0: OpenMP default)
-};
 
 struct TrackedMode {
   std::vector<double> omega;       ///< natural frequency per speed [rad/s]
@@ -42,12 +33,10 @@ struct TrackedMode {
 };
 
 struct CampbellResult {
-  std::vector<double> rpm;           ///< rotor speeds [rpm]
-  std::vector<TrackedMode> tracked;  ///< one per tracked mode, numbered by frequency at rpm_min
+  std::vector<double> rotor_speed;  ///< Omega of each sweep point [rad/s]
+  std::vector<TrackedMode>
+      tracked;  ///< one per tracked mode, numbered by frequency at the first speed
 };
-
-/// The rotor speeds of a sweep, rpm_min to rpm_max inclusive (within round-off) by rpm_step.
-std::vector<double> sweep_speeds(double rpm_min, double rpm_max, double rpm_step);
 
 /// Runs the sweep. Results do not depend on the thread count (each speed is solved independently
 /// and deterministically; tracking runs serially afterwards).

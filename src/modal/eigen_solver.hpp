@@ -27,21 +27,9 @@
 
 #include "beam/beam_model.hpp"
 #include "beam/mixed_system.hpp"
+#include "modal/settings.hpp"
 
 namespace vawt::modal {
-
-struct ModalSettings {
-  int modes = 10;              ///< number of modes wanted (each a conjugate pair) [-]
-  bool coriolis = true;        ///< include C (Coriolis / gyroscopic) [-]
-  beam::StiffnessTerms terms;  ///< softening K_D and stiffening K_DD switches
-  double shift = 0.0;          ///< real shift sigma [rad/s]; 0 gives the lowest modes
-  double tolerance = 1e-11;    ///< Spectra's relative tolerance on the Ritz values [-]
-  int max_iterations = 1000;   ///< Spectra restarts [-]
-  int subspace = 0;            ///< Krylov subspace dimension ncv; 0: automatic [-]
-  bool use_symmetry = true;    ///< solve symmetric and antisymmetric modes separately when the
-                               ///< blade is mirror-symmetric about mid-span (same eigenpairs,
-                               ///< half the unknowns per solve; see beam/mixed_system.hpp)
-};
 
 struct Mode {
   std::complex<double> lambda;  ///< eigenvalue [1/s]

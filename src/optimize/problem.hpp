@@ -1,9 +1,9 @@
 #pragma once
 /// \file
-/// A blade/rotor design problem for `vawt-optimize`: the design variables of a config (any numeric
-/// key, addressed by its dotted path, with bounds; string and integer keys searched by running
-/// each listed value), one objective, and the frequency-placement and strength constraints, all
-/// evaluated by the modal engine on the design's own config.
+/// A blade/rotor design problem for `vawt-optimize`: design variables bound to the Params of a
+/// design (optimize/params.hpp: numeric inputs with bounds; choices searched by running each
+/// listed value), one objective, and the frequency-placement and strength constraints, all
+/// evaluated by the modal engine on the design's blade, built from its input specs.
 ///
 /// Config section (README "vawt-optimize"):
 ///   optimize:
@@ -28,60 +28,20 @@
 ///   root_stress:    SF max|sigma_root| / allowable - 1, the static centrifugal stress at the hubs
 ///                   (elastic axis and trailing edge) at the highest speed (band end or overspeed).
 ///
+/// Failures: a design that cannot be built (core::InputError from the geometry or section
+/// builders: a wall thicker than the profile, ...) or solved (core::NumericalError) is infeasible
+/// (Evaluation::ok false); any other exception is a bug and propagates.
+///
 /// Usage:
-///   auto problem = vawt::optimize::load_problem("configs/optimize-17m.yaml");
+///   vawt::optimize::Problem problem(settings, base_design, "configs/optimize-17m.yaml");
 ///   vawt::optimize::Evaluation e = problem.evaluate(problem.start(), 0);
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "io/config.hpp"
+#include "optimize/params.hpp"
 
 namespace vawt::optimize {
-
-enum class Objective { kMass, kMassPerSweptArea, kMinMargin, kWeighted };
-
-struct Variable {
-  std::string key;  ///< dotted config path, e.g. "section.wall_thickness_m"
-  double lower = 0.0, upper = 0.0;
-  double start = 0.0;  ///< the config's value, clamped into the bounds
-};
-
-/// A key searched by running each value (a material, the number of blades).
-struct Choice {
-  std::string key;
-  std::vector<std::string> values;  ///< as YAML scalars
-};
-
-struct Constraints {
-  int modes = 4;                                ///< first k tracked modes checked [-]
-  int harmonics = 6;                            ///< nP, n = 1..N (0: no margin constraint) [-]
-  double margin_percent = 10.0;                 ///< required margin [%] (0: none)
-  double band_lo_rpm = 0.0, band_hi_rpm = 0.0;  ///< operating band [rpm]
-  /// Without band_rpm the band is rotor_speed_rpm -+ band_percent (so it follows a rotor-speed
-  /// variable; band_percent 0: the operating speed alone).
-  bool band_follows_speed = true;
-  double band_percent = 10.0;           ///< [%]
-  double band_step_rpm = 1.0;           ///< speed step over the band [rpm]
-  double min_first_frequency_hz = 0.0;  ///< 0: none
-  double overspeed_rpm = 0.0;           ///< 0: none
-  double safety_factor = 0.0;           ///< root stress constraint (0: none)
-  double allowable_stress_pa = 0.0;     ///< 0: the material's yield stress
-};
-
-struct SearchSettings {
-  std::string global = "direct-l";  ///< direct-l | isres | crs2 | none
-  std::string local = "cobyla";     ///< cobyla | bobyqa | none
-  int max_evals = 500;              ///< evaluations in all (split over the choice combinations)
-  double global_share = 0.6;        ///< share of a combination's budget for the global stage
-  unsigned seed = 1;                ///< for the stochastic global algorithms
-  double xtol = 1e-6;               ///< local stage: relative tolerance on the scaled variables
-};
-
-struct VerifySettings {
-  std::vector<double> wind_speeds_mps;  ///< empty: the config's wind
-  int revs = 6, steps_per_rev = 20;
-};
 
 /// Names of the constraint values, in Evaluation::g order.
 const std::vector<std::string>& constraint_names();
@@ -113,7 +73,12 @@ struct Evaluation {
 
 class Problem {
  public:
-  std::string config_path;  ///< absolute
+  /// Checks that the base design builds for every choice combination at the start values
+  /// (core::InputError naming the station or key otherwise). `name` is the config's path (for
+  /// messages and summaries).
+  Problem(ProblemSettings settings, Design base, std::string name);
+
+  std::string config_path;  ///< the config read (absolute)
   Objective objective = Objective::kMass;
   double weight_mass = 1.0, weight_margin = 1.0;
   std::vector<Variable> variables;
@@ -121,33 +86,30 @@ class Problem {
   Constraints constraints;
   SearchSettings search;
   VerifySettings verify;
-  io::LoadOptions load_options;
+  Design base;  ///< the config's design (variables at their config values)
 
   /// Whether constraint i (constraint_names() order) is set (a zero value disables one).
   bool constraint_enabled(std::size_t i) const;
-  /// Every combination of choice values (one empty combination without choices).
-  std::vector<std::vector<std::string>> combinations() const;
+  /// Every combination of choice value indices (one empty combination without choices).
+  std::vector<std::vector<std::size_t>> combinations() const;
+  /// The values of a combination as written in the config.
+  std::vector<std::string> combination_values(int combination) const;
   std::vector<double> start() const;
-  /// Builds and analyses the design; never throws for a bad design (ok = false instead).
+  /// The design at x with the choice values of `combination`.
+  Design design(const std::vector<double>& x, int combination) const;
+  /// Builds and analyses the design; a design that cannot be built or solved gives ok = false.
   Evaluation evaluate(const std::vector<double>& x, int combination) const;
-  /// The design as a complete config (the optimize section dropped, the modal sweep set to cover
-  /// the band and overspeed, data paths made absolute) for vawt-modal and vawt-transient.
-  std::string design_yaml(const std::vector<double>& x, int combination) const;
-  /// The design's case (as design_yaml, parsed).
-  io::Case design_case(const std::vector<double>& x, int combination) const;
   /// The reference for the scaled objective (set by the search from the start design).
   double objective_reference = 1.0;
-  /// Band of a design [rpm] (follows rotor_speed_rpm unless band_rpm is given).
-  std::pair<double, double> band(const io::Case& c) const;
+  /// Band of a design at rotor speed rotor_speed_rpm [rpm] (follows it unless band_rpm is given).
+  std::pair<double, double> band(double rotor_speed_rpm) const;
+  /// The speeds of the modal sweep that covers the band and the overspeed [rpm]: lo, top, step.
+  struct Sweep {
+    double lo = 0.0, top = 0.0, step = 1.0;
+  };
+  Sweep sweep(double rotor_speed_rpm) const;
 
   nlohmann::json to_json() const;
-
- private:
-  friend Problem load_problem(const std::string&, const io::LoadOptions&);
-  std::string yaml_text_;  ///< the config as read
 };
-
-/// Reads the config's optimize section; throws core::InputError naming the key.
-Problem load_problem(const std::string& config_path, const io::LoadOptions& options = {});
 
 }  // namespace vawt::optimize

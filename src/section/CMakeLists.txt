@@ -1,1 +1,1 @@
-vawt_module(section SOURCES properties.cpp thin_walled.cpp DEPS vawt::core Eigen3::Eigen)
+vawt_module(section SOURCES properties.cpp thin_walled.cpp spec.cpp DEPS vawt::core Eigen3::Eigen)

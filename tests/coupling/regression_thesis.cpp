@@ -7,10 +7,12 @@
 
 #include <algorithm>
 
-#include "app/aeroelastic_study.hpp"
 #include "beam/beam_model.hpp"
 #include "core/units.hpp"
+#include "drivers/aeroelastic_study.hpp"
+#include "drivers/setup.hpp"
 #include "io/config.hpp"
+#include "post/spectrum.hpp"
 #include "test_util.hpp"
 
 using namespace vawt;
@@ -18,33 +20,34 @@ using namespace vawt;
 namespace {
 
 struct Result {
-  app::AeroelasticRun run;
+  drivers::AeroelasticRun run;
   std::vector<std::pair<double, double>> v_spectrum;  // equator v of blade 1 after the transient
   double samples_per_rev = 0.0;
 };
 
 Result run_case(const std::string& config, double wind_mph = 0.0, int revs = 10,
                 int damping_mode = 0) {
-  const io::Case c = io::load_case(test::source_path(config));
-  app::AeroelasticSettings s = app::aeroelastic_settings(c);
-  if (damping_mode > 0) s.coupling.damping_mode = damping_mode;
-  s.run.steps_per_rev = 20;
-  s.run.revs = revs;
-  s.run.params.elements = 23;
+  io::Case c = io::load_case(test::source_path(config));
+  c.transient.steps_per_rev = 20;
+  c.transient.revs = revs;
+  c.aero.params.elements = 23;
+  c.transient.snapshots_deg.clear();
+  c.transient.stress_azimuths_deg.clear();
+  c.wind_speeds = {wind_mph > 0.0 ? core::mph_to_mps(wind_mph)
+                                  : c.path->max_radius() * io::rotor_speed(c) / 4.36};
+  drivers::AeroelasticSettings s = drivers::aeroelastic_settings(c);
+  if (damping_mode > 0) s.damping_mode = damping_mode;
   s.run.progress = false;
-  s.run.snapshots_deg.clear();
-  s.stress_azimuths_deg.clear();
-  const beam::BeamModel model = beam::build_beam_model(c.path, c.sections, c.beam);
-  const double u = wind_mph > 0.0 ? core::mph_to_mps(wind_mph) : app::wind_for_tsr(s.run, 4.36);
+  const beam::BeamModel model = drivers::blade_model(c);
   Result r;
-  r.run = app::run_aeroelastic(model, s, u, nullptr, nullptr);
+  const core::OperatingPoint op = io::operating_point(c, c.wind_speeds.front());
+  r.run = drivers::run_aeroelastic(model, s, op, nullptr, nullptr);
   std::vector<double> v;
   const int skip = s.transient_revs * s.run.steps_per_rev;
   for (std::size_t n = static_cast<std::size_t>(skip); n < r.run.records.size(); ++n) {
     v.push_back(r.run.records[n].blades[0].equator(beam::kV));
   }
-  const double dt = core::two_pi / (s.run.omega * s.run.steps_per_rev);
-  r.v_spectrum = app::amplitude_spectrum(v, dt);
+  r.v_spectrum = post::amplitude_spectrum(v, op.dt);
   r.samples_per_rev = static_cast<double>(revs - s.transient_revs);  // bins per 1P
   return r;
 }

@@ -8,10 +8,12 @@
 
 #include "aero_cases.hpp"
 #include "beam/beam_model.hpp"
+#include "core/error.hpp"
 #include "core/frames.hpp"
 #include "core/units.hpp"
 #include "coupling/aeroelastic.hpp"
 #include "coupling/kinematics.hpp"
+#include "drivers/setup.hpp"
 #include "models.hpp"
 #include "test_util.hpp"
 
@@ -132,7 +134,10 @@ TEST(Aeroelastic, InfinitelyStiffBladesGiveTheRigidRotorTorque) {
   }
   auto worst_difference = [&](double factor) {
     const beam::BeamModel m = stiffened_shell(46, factor);
-    coupling::AeroelasticSimulation sim(m, ap, op, {});
+    coupling::CouplingSettings cs;  // the default damping: 5 % at the 10th mode
+    cs.damping_reference_frequency =
+        drivers::damping_reference_frequency(m, op.omega, 10, cs.coriolis, cs.terms);
+    coupling::AeroelasticSimulation sim(m, ap, op, cs);
     double worst = 0.0;
     for (int n = 0; n < steps; ++n) {
       sim.step();
@@ -157,7 +162,8 @@ TEST(Aeroelastic, CentrifugalLoadAloneSettlesToTheStaticSolution) {
   cs.aero_loads = false;
   cs.initial = coupling::InitialState::kZero;  // from rest, undeflected: the load does the work
   cs.damping_ratio = 0.5;  // heavy damping at the first mode: settles within a few revolutions
-  cs.damping_mode = 1;
+  cs.damping_reference_frequency =
+      drivers::damping_reference_frequency(m, op.omega, 1, cs.coriolis, cs.terms);
   coupling::AeroelasticSimulation sim(m, ap, op, cs);
   const beam::StaticSolution st = beam::solve_static(m, omega, {});
   const Eigen::VectorXd ref = st.yD.segment(6, m.nD());
@@ -173,4 +179,23 @@ TEST(Aeroelastic, CentrifugalLoadAloneSettlesToTheStaticSolution) {
   // exp(-zeta w1 t) = exp(-0.5 * 9.5 * 6) ~ 4e-13 for the slowest mode
   EXPECT_LT(err, 1e-8);
   EXPECT_LT(err2, 1e-8);
+}
+
+TEST(Aeroelastic, DampingWithoutAReferenceFrequencyIsAnInputError) {
+  // coupling takes omega_ref as a parameter (the driver computes it): a damping ratio with no
+  // frequency to place it at is refused, naming the parameter, before any step.
+  const double omega = core::rpm_to_rad_s(50.6);
+  const beam::BeamModel m = test::sandia_shell_model(12);
+  const aero::OperatingPoint op{omega, 8.0, core::two_pi / (omega * 20)};
+  coupling::CouplingSettings cs;
+  cs.damping_ratio = 0.05;
+  try {
+    coupling::AeroelasticSimulation sim(m, test::sandia17m(4), op, cs);
+    ADD_FAILURE() << "accepted a damping ratio without a reference frequency";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("damping reference frequency"), std::string::npos);
+  }
+  cs.damping_ratio = 0.0;  // undamped: no frequency needed
+  coupling::AeroelasticSimulation undamped(m, test::sandia17m(4), op, cs);
+  EXPECT_EQ(undamped.damping_beta(), 0.0);
 }

@@ -61,7 +61,7 @@ TEST(Config, GoodConfigLoads) {
   EXPECT_EQ(c.blades, 2);
   EXPECT_EQ(c.beam.elements, 40);
   EXPECT_NEAR(c.path->length(), 24.469, 5e-4);
-  EXPECT_EQ(c.modal.campbell.modal.modes, 4);
+  EXPECT_EQ(c.modal.modal.modes, 4);
   EXPECT_DOUBLE_EQ(c.sections.at(0.5).EI_edge, 8.0e5);
 }
 

@@ -240,16 +240,16 @@ TEST(Thesis17m, CampbellTracksModesThroughACrossing) {
   // 10 rpm. Tracked curves must keep their label through the crossing; sorting by frequency
   // would swap them.
   modal::CampbellSettings cs;
-  cs.rpm_min = 0;
-  cs.rpm_max = 60;
-  cs.rpm_step = 2;
+  const std::vector<double> rpm = modal::sweep_speeds(0, 60, 2);
+  for (double r : rpm)
+    cs.rotor_speeds.push_back(core::rpm_to_rad_s(r));
   cs.modal.modes = 6;
   cs.modal.coriolis = false;
   const auto res = modal::campbell_sweep(calibrated().model, cs);
   for (std::size_t j = 0; j < res.tracked.size(); ++j) {
     const auto& t = res.tracked[j];
     for (std::size_t k = 1; k < t.label.size(); ++k) {
-      EXPECT_EQ(t.label[k], t.label[0]) << "mode " << j + 1 << " at " << res.rpm[k] << " rpm";
+      EXPECT_EQ(t.label[k], t.label[0]) << "mode " << j + 1 << " at " << rpm[k] << " rpm";
       EXPECT_GT(t.confidence[k], 0.99);
     }
   }

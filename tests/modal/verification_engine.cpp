@@ -73,16 +73,15 @@ TEST(Engine, ShiftDoesNotChangeTheAnswer) {
 TEST(Campbell, ResultsDoNotDependOnTheThreadCount) {
   const beam::BeamModel m = test::sandia_shell_model(80);
   modal::CampbellSettings cs;
-  cs.rpm_min = 0;
-  cs.rpm_max = 60;
-  cs.rpm_step = 5;
+  for (double r : modal::sweep_speeds(0, 60, 5))
+    cs.rotor_speeds.push_back(core::rpm_to_rad_s(r));
   cs.modal.modes = 6;
   cs.threads = 1;
   const auto one = modal::campbell_sweep(m, cs);
   cs.threads = 2;
   const auto two = modal::campbell_sweep(m, cs);
   for (std::size_t j = 0; j < one.tracked.size(); ++j) {
-    for (std::size_t k = 0; k < one.rpm.size(); ++k) {
+    for (std::size_t k = 0; k < one.rotor_speed.size(); ++k) {
       // each speed is solved identically whatever thread takes it: bitwise equal
       EXPECT_EQ(one.tracked[j].omega[k], two.tracked[j].omega[k]);
       EXPECT_EQ(one.tracked[j].label[k], two.tracked[j].label[k]);

@@ -1,1 +1,1 @@
-vawt_test(optimize verification SOURCES verification_optimize.cpp DEPS vawt::optimize)
+vawt_test(optimize verification SOURCES verification_optimize.cpp DEPS vawt::drivers)

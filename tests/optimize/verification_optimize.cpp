@@ -22,6 +22,7 @@
 #include "beam/beam_model.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"
+#include "drivers/optimize_study.hpp"
 #include "io/config.hpp"
 #include "modal/campbell.hpp"
 #include "optimize/problem.hpp"
@@ -131,7 +132,7 @@ TEST_P(TargetFrequency, OptimumWallMatchesEulerBernoulli) {
       std::string("target_") + GetParam().global + "_" + GetParam().local,
       blade_yaml(0.0, std::string(kTargetSection) + "  search: {global: " + GetParam().global +
                           ", local: " + GetParam().local + ", max_evals: 120, xtol: 1e-8}\n"));
-  optimize::Problem p = optimize::load_problem(cfg);
+  optimize::Problem p = drivers::load_design_search(cfg).problem;
   const optimize::SearchResult r = optimize::run_search(p, nullptr, nullptr);
   ASSERT_TRUE(r.feasible);
   const optimize::Evaluation& best = r.best_evaluation();
@@ -185,12 +186,12 @@ TEST(Choices, EachMaterialSearchedTheLightestChosen) {
                                      "glass-epoxy]}\n"
                                      "  search: {global: none, local: cobyla, max_evals: 150, "
                                      "xtol: 1e-8}\n"));
-  optimize::Problem p = optimize::load_problem(cfg);
+  optimize::Problem p = drivers::load_design_search(cfg).problem;
   ASSERT_EQ(p.combinations().size(), 3u);
   const optimize::SearchResult r = optimize::run_search(p, nullptr, nullptr);
   ASSERT_TRUE(r.feasible);
   const optimize::Evaluation& best = r.best_evaluation();
-  EXPECT_EQ(p.combinations()[static_cast<std::size_t>(best.combination)][0], best_material);
+  EXPECT_EQ(p.combination_values(best.combination)[0], best_material);
   EXPECT_REL_NEAR(best.x[0], best_t, 0.005, "issue 5's tolerance on the optimum wall");
   EXPECT_REL_NEAR(best.mass, best_mass, 0.005, "follows from the wall");
   // every combination was searched
@@ -218,7 +219,7 @@ TEST(OverspeedConstraint, DivergenceSpeedMeetsTheOverspeed) {
                               "overspeed_rpm: 140}\n"
                               "  search: {global: none, local: cobyla, max_evals: 100, "
                               "xtol: 1e-10}\n"));
-  optimize::Problem p = optimize::load_problem(cfg);
+  optimize::Problem p = drivers::load_design_search(cfg).problem;
   const optimize::SearchResult r = optimize::run_search(p, nullptr, nullptr);
   ASSERT_TRUE(r.feasible);
   const optimize::Evaluation& best = r.best_evaluation();
@@ -234,9 +235,9 @@ TEST(OverspeedConstraint, DivergenceSpeedMeetsTheOverspeed) {
 /// At 55-65 rpm the blade's first (flatwise) mode sits just above 2P; a thin wall (more of the
 /// mass non-structural) brings it down onto 2P, so the lightest blade is the one whose margin
 /// from 2P is exactly the required 4 % (the most the 7 mm upper bound gives is 4.8 %).
-optimize::Problem margin_problem(const std::string& name, const std::string& search,
-                                 double margin = 4.0) {
-  return optimize::load_problem(write_config(
+drivers::DesignSearch margin_search(const std::string& name, const std::string& search,
+                                    double margin = 4.0) {
+  return drivers::load_design_search(write_config(
       name, blade_yaml(60.0,
                        "optimize:\n"
                        "  objective: mass\n"
@@ -246,6 +247,11 @@ optimize::Problem margin_problem(const std::string& name, const std::string& sea
                            ", band_rpm: [55, 65], overspeed_rpm: 80, safety_factor: 2}\n"
                            "  search: {" +
                            search + "}\n")));
+}
+
+optimize::Problem margin_problem(const std::string& name, const std::string& search,
+                                 double margin = 4.0) {
+  return margin_search(name, search, margin).problem;
 }
 
 TEST(MarginConstraint, ActiveAtTheOptimum) {
@@ -268,37 +274,36 @@ TEST(MarginConstraint, ActiveAtTheOptimum) {
 }
 
 TEST(MarginConstraint, BestDesignReanalysedFromItsConfigMeetsEveryConstraint) {
-  optimize::Problem p = margin_problem("reanalysis", "global: none, local: cobyla, max_evals: 60");
-  const optimize::SearchResult r = optimize::run_search(p, nullptr, nullptr);
+  drivers::DesignSearch ds =
+      margin_search("reanalysis", "global: none, local: cobyla, max_evals: 60");
+  const optimize::SearchResult r = optimize::run_search(ds.problem, nullptr, nullptr);
   ASSERT_TRUE(r.feasible);
   const optimize::Evaluation& best = r.best_evaluation();
-  const std::string path = write_config("reanalysis-best", p.design_yaml(best.x, 0));
+  const std::string path = write_config("reanalysis-best", ds.best_yaml(best));
   // from the written file, with the modal engine alone
   const io::Case c = io::load_case(path);
   EXPECT_NEAR(c.sections.at(0.0).mass, section_with_wall(best.x[0]).mass, 1e-9);
   const beam::BeamModel model = beam::build_beam_model(c.path, c.sections, c.beam);
   modal::CampbellSettings cs;
-  cs.rpm_min = c.modal.campbell.rpm_min;
-  cs.rpm_max = c.modal.campbell.rpm_max;
-  cs.rpm_step = c.modal.campbell.rpm_step;
-  cs.modal = c.modal.campbell.modal;
-  ASSERT_EQ(cs.rpm_min, 55.0);  // the band ...
-  ASSERT_EQ(cs.rpm_max, 80.0);  // ... and the overspeed
+  cs = c.modal.campbell();
+  const std::vector<double> rpm = c.modal.rpm_speeds();
+  ASSERT_EQ(c.modal.rpm_min, 55.0);  // the band ...
+  ASSERT_EQ(c.modal.rpm_max, 80.0);  // ... and the overspeed
   const modal::CampbellResult cr = modal::campbell_sweep(model, cs);
   double min_margin = std::numeric_limits<double>::infinity();
-  for (std::size_t j = 0; j < cr.rpm.size(); ++j) {
+  for (std::size_t j = 0; j < rpm.size(); ++j) {
     const double f1 = cr.tracked.front().omega[j] / core::two_pi;
-    EXPECT_GT(f1, 0.1) << "first frequency gone at " << cr.rpm[j] << " rpm";
-    if (cr.rpm[j] > 65.0) continue;
+    EXPECT_GT(f1, 0.1) << "first frequency gone at " << rpm[j] << " rpm";
+    if (rpm[j] > 65.0) continue;
     for (int n = 1; n <= 6; ++n) {
-      min_margin = std::min(min_margin, 100.0 * std::abs(f1 / (n * cr.rpm[j] / 60.0) - 1.0));
+      min_margin = std::min(min_margin, 100.0 * std::abs(f1 / (n * rpm[j] / 60.0) - 1.0));
     }
   }
   // 1e-6 %: the constraint tolerance COBYLA works to (1e-9 on g = (4 - c) / 4)
   EXPECT_GE(min_margin, 4.0 - 1e-6);
   // root stress at the overspeed, static centrifugal solution
   const beam::StaticSolution st =
-      beam::solve_static(model, core::rpm_to_rad_s(80.0), c.modal.campbell.modal.terms);
+      beam::solve_static(model, core::rpm_to_rad_s(80.0), c.modal.modal.terms);
   double smax = 0.0;
   for (int node : {0, model.elements()}) {
     const auto sp = model.section_at(model.s_node[static_cast<std::size_t>(node)]);
@@ -327,7 +332,7 @@ TEST(RotorSpeed, LargestMarginBetweenTwoHarmonicsIsOneOverTwoNPlusOne) {
                                 "  constraints: {modes: 1, harmonics: 6, margin_percent: 0, "
                                 "band_percent: 0}\n"
                                 "  search: {global: direct-l, local: cobyla, max_evals: 80}\n"));
-  optimize::Problem p = optimize::load_problem(cfg);
+  optimize::Problem p = drivers::load_design_search(cfg).problem;
   const optimize::SearchResult r = optimize::run_search(p, nullptr, nullptr);
   const optimize::Evaluation& best = r.best_evaluation();
   EXPECT_EQ(best.margin_rpm, best.x[0]);  // the band is the design's own speed
@@ -384,7 +389,7 @@ TEST(Problem, BadOptimizeSectionsNameTheKey) {
   const auto expect_error = [](const std::string& opt, const std::string& key) {
     const std::string cfg = write_config("bad", blade_yaml(60.0, "optimize:\n" + opt));
     try {
-      (void)optimize::load_problem(cfg);
+      (void)drivers::load_design_search(cfg);
       ADD_FAILURE() << "accepted: " << opt;
     } catch (const core::InputError& e) {
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
@@ -406,3 +411,63 @@ TEST(Problem, BadOptimizeSectionsNameTheKey) {
 }
 
 }  // namespace
+
+// Issue 9: variables are accessors on the design's Params, not YAML edits.
+TEST(Binding, VariablesSetTheDesignParamsAndTheBladeIsBuiltFromThem) {
+  const drivers::DesignSearch ds = drivers::load_design_search(write_config(
+      "binding", blade_yaml(60.0,
+                            "optimize:\n"
+                            "  variables: {section.wall_thickness_m: [0.002, 0.007], "
+                            "geometry.radius_m: [2.0, 4.0], section.overrides.lambda: [0.5, 1.0], "
+                            "rotor.rotor_speed_rpm: [40, 80]}\n"
+                            "  choices: {rotor.blades: [2, 3], section.material: "
+                            "[aluminium-6063-t6, steel]}\n")));
+  const optimize::Problem& p = ds.problem;
+  ASSERT_EQ(p.variables.size(), 4u);
+  // start values are the config's
+  EXPECT_EQ(p.start(), (std::vector<double>{0.004, 3.0, 0.999999999, 60.0}));
+  const optimize::Design d = p.design({0.005, 2.5, 0.9, 70.0}, 3);  // blades 3, steel
+  const auto& shell = d.sections.front().shell;
+  EXPECT_EQ(shell.wall_thickness, 0.005);
+  EXPECT_EQ(*d.sections.front().overrides.lambda, 0.9);
+  const auto& straight = std::get<geometry::StraightSpec>(d.path);
+  EXPECT_EQ(straight.radius_top, 2.5);  // radius_m sets both ends
+  EXPECT_EQ(straight.radius_bottom, 2.5);
+  EXPECT_EQ(d.rotor_speed_rpm, 70.0);
+  EXPECT_EQ(d.blades, 3);
+  EXPECT_EQ(shell.material.name, section::material_by_name("steel").name);
+  // the base design is untouched
+  EXPECT_EQ(p.base.sections.front().shell.wall_thickness, 0.004);
+  // the design built from the Params is the one a config with those values gives
+  const optimize::Evaluation e = p.evaluate({0.005, 2.5, 0.9, 70.0}, 3);
+  ASSERT_TRUE(e.ok) << e.error;
+  std::string y = blade_yaml(70.0, "");
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"wall_thickness_m: 0.004", "wall_thickness_m: 0.005"},
+           {"radius_m: 3.0", "radius_m: 2.5"},
+           {"lambda: 0.999999999", "lambda: 0.9"},
+           {"blades: 3", "blades: 3"},
+           {"aluminium-6063-t6", "steel"}}) {
+    y.replace(y.find(from), from.size(), to);
+  }
+  const io::Case c = io::load_case_from_string(y, "binding-check.yaml");
+  const beam::BeamModel m = beam::build_beam_model(c.path, c.sections, c.beam);
+  // same inputs, same arithmetic: the mass agrees to the last bit
+  EXPECT_EQ(e.mass, c.blades * m.blade_mass);
+}
+
+TEST(Binding, OnlyDocumentedFailuresMakeADesignInfeasible) {
+  drivers::DesignSearch ds = drivers::load_design_search(write_config(
+      "failures", blade_yaml(60.0,
+                             "optimize:\n"
+                             "  variables: {section.wall_thickness_m: [0.002, 0.2]}\n")));
+  optimize::Problem& p = ds.problem;
+  // a wall thicker than the 75 mm profile cannot be built: an input error, so infeasible
+  const optimize::Evaluation bad = p.evaluate({0.2}, 0);
+  EXPECT_FALSE(bad.ok);
+  EXPECT_FALSE(bad.feasible);
+  EXPECT_NE(bad.error.find("section"), std::string::npos) << bad.error;
+  // anything else is a bug and stops the search
+  p.variables[0].set = [](optimize::Design&, double) { throw std::logic_error("bug"); };
+  EXPECT_THROW((void)p.evaluate({0.004}, 0), std::logic_error);
+}

@@ -45,3 +45,15 @@ add_test(NAME tools.errors.vawt-optimize
                  ${PROJECT_SOURCE_DIR}/configs/optimize-17m.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/bad-optimize)
 set_tests_properties(tools.errors.vawt-optimize PROPERTIES LABELS "unit;tools" TIMEOUT 300)
+
+# The output regression tier: every shipped config at reduced size against the reference outputs
+# in tests/regression/reference (numbers to a relative 1e-9; scripts/regression --exact for bytes).
+add_test(NAME tools.regression.outputs
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/regression --build ${PROJECT_BINARY_DIR})
+set_tests_properties(tools.regression.outputs PROPERTIES LABELS "regression;tools" TIMEOUT 600)
+
+add_test(NAME tools.modal_ignores_missing_airfoil
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/modal_ignores_aero.sh $<TARGET_FILE:vawt-modal>
+                 ${PROJECT_SOURCE_DIR}/configs/sandia-17m.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/modal-missing-airfoil)
+set_tests_properties(tools.modal_ignores_missing_airfoil PROPERTIES LABELS "unit;tools" TIMEOUT 120)

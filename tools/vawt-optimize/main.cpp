@@ -12,9 +12,9 @@
 #include <optional>
 #include <sstream>
 
-#include "app/optimize_study.hpp"
 #include "cli_main.hpp"
 #include "core/units.hpp"
+#include "drivers/optimize_study.hpp"
 
 namespace {
 
@@ -76,7 +76,8 @@ int main(int argc, char** argv) {
   return cli::guarded("vawt-optimize", [&] {
     io::LoadOptions lo;
     lo.data_dir = data_dir;
-    optimize::Problem p = optimize::load_problem(config, lo);
+    drivers::DesignSearch ds = drivers::load_design_search(config, lo);
+    optimize::Problem& p = ds.problem;
     if (!algorithm.empty()) std::tie(p.search.global, p.search.local) = parse_algorithm(algorithm);
     if (max_evals) {
       if (*max_evals < 1)
@@ -88,8 +89,7 @@ int main(int argc, char** argv) {
       p.search.seed = static_cast<unsigned>(*seed);
     }
     if (verify) {
-      const io::Case c = io::load_case(config, lo);
-      if (!c.aero.present) {
+      if (!ds.config.base.aero.present) {
         throw core::InputError("--verify", config, "a config with an aero section");
       }
     }
@@ -100,9 +100,9 @@ int main(int argc, char** argv) {
     std::signal(SIGINT, SIG_DFL);
     if (r.best < 0) throw core::NumericalError("vawt-optimize: no design was evaluated");
     const optimize::Evaluation& best = r.best_evaluation();
-    std::vector<app::VerifyRun> vr;
-    if (verify && best.ok && !r.stopped) vr = app::verify_design(p, best, !quiet);
-    app::write_optimize_study(p, r, vr, out, modal_out, plot, std::cerr);
+    std::vector<drivers::VerifyRun> vr;
+    if (verify && best.ok && !r.stopped) vr = drivers::verify_design(ds, best, !quiet);
+    drivers::write_optimize_study(ds, r, vr, out, modal_out, plot, std::cerr);
     out.commit();
     modal_out.commit();
     if (!quiet) {
@@ -115,20 +115,17 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < p.variables.size(); ++i) {
         std::cout << "  " << p.variables[i].key << " = " << core::format_number(best.x[i]) << "\n";
       }
-      const auto combos = p.combinations();
-      for (std::size_t i = 0; i < p.choices.size(); ++i) {
-        std::cout << "  " << p.choices[i].key << " = "
-                  << combos[static_cast<std::size_t>(best.combination)][i] << "\n";
-      }
-      std::cout << "  limiting: " << app::limiting_constraint(p, best) << "\n";
+      const auto values = p.combination_values(best.combination);
+      for (std::size_t i = 0; i < p.choices.size(); ++i)
+        std::cout << "  " << p.choices[i].key << " = " << values[i] << "\n";
+      std::cout << "  limiting: " << drivers::limiting_constraint(p, best) << "\n";
       if (!vr.empty()) {
         std::printf(
             "  modal: min margin %.2f %% (mode %d, %dP at %.0f rpm); root centrifugal stress "
             "%.2f MPa at %.0f rpm\n",
             best.min_margin_percent, best.margin_mode, best.margin_harmonic, best.margin_rpm,
             best.root_stress_pa * 1e-6,
-            std::max(p.band(p.design_case(best.x, best.combination)).second,
-                     p.constraints.overspeed_rpm));
+            p.sweep(p.design(best.x, best.combination).rotor_speed_rpm).top);
       }
       for (const auto& v : vr) {
         std::printf(
@@ -143,7 +140,7 @@ int main(int argc, char** argv) {
     if (!best.feasible) {
       std::cerr << "vawt-optimize: no feasible design in " << r.history.size()
                 << " evaluations; the least-violating one is written (best.yaml): "
-                << app::limiting_constraint(p, best) << "\n";
+                << drivers::limiting_constraint(p, best) << "\n";
       return kExitInfeasible;
     }
     return 0;

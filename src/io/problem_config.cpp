@@ -1,0 +1,520 @@
+#include "io/problem_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <optional>
+#include <sstream>
+#include <variant>
+
+#include "core/error.hpp"
+#include "core/units.hpp"
+#include "io/yaml_reader.hpp"
+#include "section/thin_walled.hpp"
+
+namespace vawt::io {
+
+using core::format_number;
+using core::InputError;
+namespace fs = std::filesystem;
+using optimize::Design;
+
+namespace {
+
+using Setter = std::function<void(Design&, double)>;
+
+/// A key bound to the design: its value in the base design and how to set it.
+struct Binding {
+  double value = 0.0;
+  Setter set;
+};
+
+/// A field of the active geometry spec T, reached through a member pointer.
+template <class T>
+Binding geometry_field(const Case& c, double T::*field) {
+  return {std::get<T>(c.path_spec).*field,
+          [field](Design& d, double v) { std::get<T>(d.path).*field = v; }};
+}
+
+std::optional<Binding> bind_geometry(const std::string& k, const Case& c) {
+  using namespace geometry;
+  if (std::holds_alternative<SandiaSpec>(c.path_spec)) {
+    if (k == "equator_radius_m") return geometry_field(c, &SandiaSpec::equator_radius);
+    if (k == "arc_radius_m") return geometry_field(c, &SandiaSpec::arc_radius);
+    if (k == "straight_length_m") return geometry_field(c, &SandiaSpec::straight_length);
+  } else if (std::holds_alternative<TroposkienSpec>(c.path_spec)) {
+    if (k == "equator_radius_m") return geometry_field(c, &TroposkienSpec::equator_radius);
+    if (k == "half_height_m") return geometry_field(c, &TroposkienSpec::half_height);
+  } else if (std::holds_alternative<TroposkienLengthSpec>(c.path_spec)) {
+    if (k == "length_over_height") {
+      return geometry_field(c, &TroposkienLengthSpec::length_over_height);
+    }
+    if (k == "half_height_m") return geometry_field(c, &TroposkienLengthSpec::half_height);
+  } else if (std::holds_alternative<StraightSpec>(c.path_spec)) {
+    if (k == "height_m") return geometry_field(c, &StraightSpec::height);
+    if (k == "radius_top_m") return geometry_field(c, &StraightSpec::radius_top);
+    if (k == "radius_bottom_m") return geometry_field(c, &StraightSpec::radius_bottom);
+    if (k == "radius_m") {
+      return Binding{std::get<StraightSpec>(c.path_spec).radius_top, [](Design& d, double v) {
+                       auto& s = std::get<StraightSpec>(d.path);
+                       s.radius_top = s.radius_bottom = v;
+                     }};
+    }
+  }
+  return std::nullopt;
+}
+
+/// A field of the single section's spec, reached by a function returning a reference to it.
+Binding section_field(const Case& c, std::function<double&(section::SectionSpec&)> ref) {
+  section::SectionSpec copy = c.section_specs.front();
+  return {ref(copy), [ref](Design& d, double v) { ref(d.sections.front()) = v; }};
+}
+
+/// An override field: its base value is the override if given, else the computed constant.
+Binding override_field(const Case& c, std::optional<double> section::PropertyOverrides::*field,
+                       double base) {
+  const auto& o = c.section_specs.front().overrides;
+  return {(o.*field) ? *(o.*field) : base,
+          [field](Design& d, double v) { d.sections.front().overrides.*field = v; }};
+}
+
+std::optional<Binding> bind_section(const std::string& k, const Case& c) {
+  if (c.section_specs.size() != 1 || c.section_stations) return std::nullopt;
+  using section::SectionSpec;
+  const SectionSpec& s = c.section_specs.front();
+  using R = std::function<double&(SectionSpec&)>;
+  const section::SectionProperties used = c.sections.at(0.5);
+  // overrides.<key>
+  const std::string ov = "overrides.";
+  if (k.rfind(ov, 0) == 0) {
+    using O = section::PropertyOverrides;
+    const std::string f = k.substr(ov.size());
+    if (f == "EA_n") return override_field(c, &O::EA, used.EA);
+    if (f == "EI_flatwise_nm2") return override_field(c, &O::EI_flat, used.EI_flat);
+    if (f == "EI_edgewise_nm2") return override_field(c, &O::EI_edge, used.EI_edge);
+    if (f == "GJ_nm2") return override_field(c, &O::GJ, used.GJ);
+    if (f == "GA_n") return override_field(c, &O::GA, used.GA_flat);
+    if (f == "GA_flatwise_n") return override_field(c, &O::GA_flat, used.GA_flat);
+    if (f == "GA_edgewise_n") return override_field(c, &O::GA_edge, used.GA_edge);
+    if (f == "mass_per_length_kg_m") return override_field(c, &O::mass, used.mass);
+    if (f == "mass_offset_xalpha") return override_field(c, &O::x_alpha, used.x_alpha);
+    if (f == "neutral_offset_xn") return override_field(c, &O::x_n, used.x_n);
+    if (f == "radius_of_gyration_m") {
+      return override_field(c, &O::radius_of_gyration, used.r_alpha * used.semichord());
+    }
+    if (f == "lambda") return override_field(c, &O::lambda, used.lambda);
+    if (f == "ea_ac_distance_m") return override_field(c, &O::d0, used.d0);
+    if (f == "trailing_edge_offset_m") return override_field(c, &O::x_te, used.x_te);
+    if (f == "youngs_modulus_pa") return override_field(c, &O::youngs_modulus, used.youngs_modulus);
+    if (f == "chord_m") return override_field(c, &O::chord, used.chord);
+    return std::nullopt;
+  }
+  if (s.kind == SectionSpec::Kind::kNacaShell) {
+    const std::vector<std::pair<std::string, R>> keys = {
+        {"chord_m", [](SectionSpec& x) -> double& { return x.shell.chord; }},
+        {"thickness_ratio", [](SectionSpec& x) -> double& { return x.shell.thickness_ratio; }},
+        {"wall_thickness_m", [](SectionSpec& x) -> double& { return x.shell.wall_thickness; }},
+        {"spar.end_x_over_c", [](SectionSpec& x) -> double& { return x.shell.spar_end_x_over_c; }},
+        {"spar.wall_thickness_m",
+         [](SectionSpec& x) -> double& { return x.shell.spar_wall_thickness; }},
+        {"nonstructural_mass_kg_m",
+         [](SectionSpec& x) -> double& { return x.shell.nonstructural_mass; }},
+        {"nonstructural_x_over_c",
+         [](SectionSpec& x) -> double& { return x.shell.nonstructural_x_over_c; }},
+        {"edgewise_stiffness_factor",
+         [](SectionSpec& x) -> double& { return x.shell.edgewise_stiffness_factor; }},
+        {"flatwise_stiffness_factor",
+         [](SectionSpec& x) -> double& { return x.shell.flatwise_stiffness_factor; }},
+        {"material.youngs_modulus_pa",
+         [](SectionSpec& x) -> double& { return x.shell.material.E; }},
+        {"material.shear_modulus_pa", [](SectionSpec& x) -> double& { return x.shell.material.G; }},
+        {"material.density_kg_m3",
+         [](SectionSpec& x) -> double& { return x.shell.material.density; }},
+        {"material.yield_stress_pa",
+         [](SectionSpec& x) -> double& { return x.shell.material.yield_stress; }}};
+    for (const auto& [name, ref] : keys) {
+      if (k == name) return section_field(c, ref);
+    }
+    return std::nullopt;
+  }
+  const std::vector<std::pair<std::string, R>> keys = {
+      {"chord_m", [](SectionSpec& x) -> double& { return x.direct.props.chord; }},
+      {"EA_n", [](SectionSpec& x) -> double& { return x.direct.props.EA; }},
+      {"EI_flatwise_nm2", [](SectionSpec& x) -> double& { return x.direct.props.EI_flat; }},
+      {"EI_edgewise_nm2", [](SectionSpec& x) -> double& { return x.direct.props.EI_edge; }},
+      {"GJ_nm2", [](SectionSpec& x) -> double& { return x.direct.props.GJ; }},
+      {"GA_flatwise_n", [](SectionSpec& x) -> double& { return x.direct.props.GA_flat; }},
+      {"GA_edgewise_n", [](SectionSpec& x) -> double& { return x.direct.props.GA_edge; }},
+      {"mass_per_length_kg_m", [](SectionSpec& x) -> double& { return x.direct.props.mass; }},
+      {"mass_offset_xalpha", [](SectionSpec& x) -> double& { return x.direct.props.x_alpha; }},
+      {"neutral_offset_xn", [](SectionSpec& x) -> double& { return x.direct.props.x_n; }},
+      {"radius_of_gyration_m",
+       [](SectionSpec& x) -> double& { return x.direct.radius_of_gyration; }},
+      {"lambda", [](SectionSpec& x) -> double& { return x.direct.props.lambda; }},
+      {"ea_ac_distance_m", [](SectionSpec& x) -> double& { return x.direct.props.d0; }},
+      {"youngs_modulus_pa",
+       [](SectionSpec& x) -> double& { return x.direct.props.youngs_modulus; }}};
+  for (const auto& [name, ref] : keys) {
+    if (k == name) return section_field(c, ref);
+  }
+  if (k == "GA_n") {
+    return Binding{s.direct.props.GA_flat, [](Design& d, double v) {
+                     auto& p = d.sections.front().direct.props;
+                     p.GA_flat = p.GA_edge = v;
+                   }};
+  }
+  if (k == "trailing_edge_offset_m") {
+    return Binding{used.x_te, [](Design& d, double v) { d.sections.front().direct.x_te = v; }};
+  }
+  return std::nullopt;
+}
+
+/// The numeric design key `key` of the case, or nothing.
+std::optional<Binding> bind(const std::string& key, const Case& c) {
+  if (key == "rotor.rotor_speed_rpm") {
+    return Binding{c.rotor_speed_rpm, [](Design& d, double v) { d.rotor_speed_rpm = v; }};
+  }
+  const std::string g = "geometry.", s = "section.";
+  if (key.rfind(g, 0) == 0) return bind_geometry(key.substr(g.size()), c);
+  if (key.rfind(s, 0) == 0 && c.has_section) return bind_section(key.substr(s.size()), c);
+  return std::nullopt;
+}
+
+const char* kNumericKeys =
+    "a numeric design key: rotor.rotor_speed_rpm, geometry.<a number of the shape given, e.g. "
+    "geometry.arc_radius_m>, section.<a number of a single section, e.g. "
+    "section.wall_thickness_m, or section.overrides.<key>>";
+
+optimize::Choice bind_choice(const std::string& key, const std::vector<std::string>& values,
+                             const Case& c, const std::string& where) {
+  optimize::Choice ch;
+  ch.key = key;
+  ch.values = values;
+  if (key == "section.material") {
+    if (!c.has_section || c.section_stations ||
+        c.section_specs.front().kind != section::SectionSpec::Kind::kNacaShell) {
+      throw InputError(where, key, "a single naca_shell section whose material to choose");
+    }
+    std::vector<section::Material> mats;
+    for (const std::string& v : values) {
+      try {
+        mats.push_back(section::material_by_name(v));
+      } catch (const InputError&) {
+        std::string list;
+        for (const auto& n : section::material_names())
+          list += (list.empty() ? "" : ", ") + n;
+        throw InputError(where + " (section.material)", v, "one of " + list);
+      }
+    }
+    ch.set = [mats](Design& d, std::size_t i) { d.sections.front().shell.material = mats[i]; };
+    return ch;
+  }
+  if (key == "rotor.blades") {
+    std::vector<int> n;
+    for (const std::string& v : values) {
+      char* end = nullptr;
+      const long b = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || b < 1 || b > 100) {
+        throw InputError(where, v, "a number of blades (an integer >= 1)");
+      }
+      n.push_back(static_cast<int>(b));
+    }
+    ch.set = [n](Design& d, std::size_t i) { d.blades = n[i]; };
+    return ch;
+  }
+  const std::optional<Binding> b = bind(key, c);
+  if (!b) {
+    throw InputError(where, key, std::string("section.material, rotor.blades, or ") + kNumericKeys);
+  }
+  std::vector<double> x;
+  for (const std::string& v : values) {
+    char* end = nullptr;
+    const double num = std::strtod(v.c_str(), &end);
+    if (v.empty() || *end != '\0' || !std::isfinite(num)) {
+      throw InputError(where, v, "numbers (" + key + " is numeric)");
+    }
+    x.push_back(num);
+  }
+  const Setter set = b->set;
+  ch.set = [x, set](Design& d, std::size_t i) { set(d, x[i]); };
+  return ch;
+}
+
+optimize::Objective parse_objective(const std::string& s) {
+  if (s == "mass") return optimize::Objective::kMass;
+  if (s == "mass_per_swept_area") return optimize::Objective::kMassPerSweptArea;
+  if (s == "min_margin") return optimize::Objective::kMinMargin;
+  return optimize::Objective::kWeighted;
+}
+
+std::vector<std::string> split_path(const std::string& key) {
+  std::vector<std::string> parts;
+  std::stringstream ss(key);
+  std::string p;
+  while (std::getline(ss, p, '.'))
+    parts.push_back(p);
+  return parts;
+}
+
+void set(YAML::Node& root, const std::string& key, const std::string& value) {
+  const auto parts = split_path(key);
+  YAML::Node n;
+  n.reset(root);
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node next = n[parts[i]];
+    n.reset(next);
+  }
+  n[parts.back()] = value;
+}
+
+std::string exact(double v) {
+  std::ostringstream os;
+  os << std::setprecision(17) << v;
+  return os.str();
+}
+
+}  // namespace
+
+optimize::Design design_of(const Case& c) {
+  optimize::Design d;
+  d.blades = c.blades;
+  d.rotor_speed_rpm = c.rotor_speed_rpm;
+  d.path = c.path_spec;
+  d.sections = c.section_specs;
+  d.beam = c.beam;
+  d.modal = c.modal.modal;
+  return d;
+}
+
+ProblemConfig load_problem(const std::string& config_path, const LoadOptions& options) {
+  ProblemConfig pc;
+  pc.config_path = fs::absolute(config_path).lexically_normal().string();
+  {
+    std::ifstream in(config_path);
+    if (!in) throw InputError(config_path, "", "a readable config file");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    pc.yaml_text = ss.str();
+  }
+  // The case itself must load (every other section checked by the config reader).
+  pc.base = load_case(config_path, options);
+  const Case& base = pc.base;
+  const Node root = Node::load_file(config_path);
+  const auto where = [&](const std::string& k) { return config_path + ": optimize." + k; };
+  const auto o = root.optional_child("optimize");
+  if (!o) {
+    throw InputError(config_path + ": optimize", "",
+                     "an optimize section (variables, objective, "
+                     "constraints; README \"vawt-optimize\")");
+  }
+  if (!base.has_section) {
+    throw InputError(config_path + ": section", "", "a blade section to optimize");
+  }
+  optimize::ProblemSettings& p = pc.settings;
+  o->expect_keys(
+      {"objective", "weights", "variables", "choices", "constraints", "search", "verify"});
+  p.objective = parse_objective(
+      o->choice_or("objective", "mass", {"mass", "mass_per_swept_area", "min_margin", "weighted"}));
+  if (auto w = o->optional_child("weights")) {
+    w->expect_keys({"mass", "margin"});
+    p.weight_mass = w->non_negative_or("mass", 1.0, "a weight >= 0");
+    p.weight_margin = w->non_negative_or("margin", 1.0, "a weight >= 0");
+    w->finish();
+  }
+  const YAML::Node yroot = YAML::Load(pc.yaml_text);
+  // variables: key: [lower, upper]
+  if (auto v = o->optional_child("variables")) {
+    const YAML::Node yv = yroot["optimize"]["variables"];
+    if (!yv.IsMap()) throw InputError(where("variables"), "", "a map of key: [lower, upper]");
+    for (const auto& kv : yv) {
+      const std::string key = kv.first.as<std::string>();
+      v->ignore(key);
+      optimize::Variable var;
+      var.key = key;
+      const YAML::Node b = kv.second;
+      bool good = b.IsSequence() && b.size() == 2;
+      try {
+        if (good) {
+          var.lower = b[0].as<double>();
+          var.upper = b[1].as<double>();
+        }
+      } catch (const YAML::Exception&) {
+        good = false;
+      }
+      if (!good || !(var.lower < var.upper) || !std::isfinite(var.lower) ||
+          !std::isfinite(var.upper)) {
+        throw InputError(where("variables." + key), YAML::Dump(b),
+                         "bounds [lower, upper], lower < upper");
+      }
+      const std::optional<Binding> bound = bind(key, base);
+      if (!bound) throw InputError(where("variables." + key), key, kNumericKeys);
+      var.start = std::clamp(bound->value, var.lower, var.upper);
+      var.set = bound->set;
+      p.variables.push_back(var);
+    }
+    v->finish();
+  }
+  if (auto ch = o->optional_child("choices")) {
+    const YAML::Node yc = yroot["optimize"]["choices"];
+    if (!yc.IsMap()) throw InputError(where("choices"), "", "a map of key: [value, value, ...]");
+    for (const auto& kv : yc) {
+      const std::string key = kv.first.as<std::string>();
+      ch->ignore(key);
+      if (!kv.second.IsSequence() || kv.second.size() == 0) {
+        throw InputError(where("choices." + key), YAML::Dump(kv.second), "a list of values");
+      }
+      std::vector<std::string> values;
+      for (const auto& e : kv.second) {
+        if (!e.IsScalar()) {
+          throw InputError(where("choices." + key), YAML::Dump(e), "scalar values");
+        }
+        values.push_back(e.as<std::string>());
+      }
+      p.choices.push_back(bind_choice(key, values, base, where("choices." + key)));
+    }
+    ch->finish();
+  }
+  if (p.variables.empty() && p.choices.empty()) {
+    throw InputError(where("variables"), "", "at least one design variable or choice");
+  }
+  optimize::Constraints& k = p.constraints;
+  if (auto c = o->optional_child("constraints")) {
+    c->expect_keys({"modes", "harmonics", "margin_percent", "band_rpm", "band_percent",
+                    "band_step_rpm", "min_first_frequency_hz", "overspeed_rpm", "safety_factor",
+                    "allowable_stress_pa"});
+    k.modes = c->integer_or("modes", k.modes, "a number of modes >= 1");
+    if (k.modes < 1)
+      throw InputError(where("constraints.modes"), std::to_string(k.modes), "at least 1");
+    k.harmonics = c->integer_or("harmonics", k.harmonics, "a number of harmonics >= 0");
+    if (k.harmonics < 0) {
+      throw InputError(where("constraints.harmonics"), std::to_string(k.harmonics), "0 or more");
+    }
+    k.margin_percent = c->non_negative_or("margin_percent", k.margin_percent, "a margin in % >= 0");
+    if (auto b = c->optional_child("band_rpm")) {
+      const auto e = b->elements();
+      if (e.size() != 2)
+        throw InputError(where("constraints.band_rpm"), "", "[lower, upper] in rpm");
+      k.band_lo_rpm = e[0].as_number("a speed in rpm");
+      k.band_hi_rpm = e[1].as_number("a speed in rpm");
+      k.band_follows_speed = false;
+      if (!(k.band_lo_rpm >= 0.0 && k.band_hi_rpm >= k.band_lo_rpm)) {
+        throw InputError(where("constraints.band_rpm"),
+                         format_number(k.band_lo_rpm) + ", " + format_number(k.band_hi_rpm),
+                         "0 <= lower <= upper");
+      }
+    } else {
+      k.band_percent =
+          c->non_negative_or("band_percent", k.band_percent, "a band half-width in % >= 0");
+      if (k.band_percent >= 100.0) {
+        throw InputError(where("constraints.band_percent"), format_number(k.band_percent),
+                         "a band half-width below 100 %");
+      }
+    }
+    k.band_step_rpm = c->positive_or("band_step_rpm", 1.0, "a speed step in rpm (> 0)");
+    k.min_first_frequency_hz =
+        c->non_negative_or("min_first_frequency_hz", 0.0, "a frequency in Hz >= 0");
+    k.overspeed_rpm = c->non_negative_or("overspeed_rpm", 0.0, "a speed in rpm >= 0");
+    k.safety_factor = c->non_negative_or("safety_factor", 0.0, "a safety factor >= 0 (0: none)");
+    k.allowable_stress_pa =
+        c->non_negative_or("allowable_stress_pa", 0.0, "a stress in Pa (0: the material's yield)");
+    c->finish();
+  }
+  if (k.safety_factor > 0.0 && k.allowable_stress_pa == 0.0 &&
+      !(base.section_info.is_object() && base.section_info.value("yield_stress_pa", 0.0) > 0.0)) {
+    throw InputError(where("constraints.allowable_stress_pa"), "",
+                     "an allowable stress: the section's material has no yield stress");
+  }
+  if (k.overspeed_rpm > 0.0 && !k.band_follows_speed && k.overspeed_rpm < k.band_hi_rpm) {
+    throw InputError(where("constraints.overspeed_rpm"), format_number(k.overspeed_rpm),
+                     "a speed at or above the band's upper end");
+  }
+  if (auto s = o->optional_child("search")) {
+    s->expect_keys({"global", "local", "max_evals", "global_share", "seed", "xtol"});
+    p.search.global =
+        s->choice_or("global", p.search.global, {"direct-l", "isres", "crs2", "none"});
+    p.search.local = s->choice_or("local", p.search.local, {"cobyla", "bobyqa", "none"});
+    p.search.max_evals =
+        s->integer_or("max_evals", p.search.max_evals, "an evaluation budget >= 1");
+    if (p.search.max_evals < 1) {
+      throw InputError(where("search.max_evals"), std::to_string(p.search.max_evals), "at least 1");
+    }
+    p.search.global_share =
+        s->number_or("global_share", p.search.global_share, "a share in (0, 1)");
+    if (!(p.search.global_share > 0.0 && p.search.global_share < 1.0)) {
+      throw InputError(where("search.global_share"), format_number(p.search.global_share),
+                       "a share between 0 and 1");
+    }
+    const int seed = s->integer_or("seed", 1, "an integer seed >= 0");
+    if (seed < 0) throw InputError(where("search.seed"), std::to_string(seed), "0 or more");
+    p.search.seed = static_cast<unsigned>(seed);
+    p.search.xtol = s->positive_or("xtol", p.search.xtol, "a relative tolerance (> 0)");
+    s->finish();
+  }
+  if (auto v = o->optional_child("verify")) {
+    v->expect_keys({"wind_speeds_mps", "wind_speeds_mph", "revs", "steps_per_rev"});
+    if (auto w = v->optional_child("wind_speeds_mps")) {
+      for (const auto& e : w->elements())
+        p.verify.wind_speeds_mps.push_back(e.as_number("m/s"));
+    }
+    if (auto w = v->optional_child("wind_speeds_mph")) {
+      for (const auto& e : w->elements()) {
+        p.verify.wind_speeds_mps.push_back(core::mph_to_mps(e.as_number("mph")));
+      }
+    }
+    for (double u : p.verify.wind_speeds_mps) {
+      if (!(u > 0.0))
+        throw InputError(where("verify.wind_speeds"), format_number(u), "positive speeds");
+    }
+    p.verify.revs = v->integer_or("revs", p.verify.revs, "revolutions >= 1");
+    p.verify.steps_per_rev = v->integer_or("steps_per_rev", p.verify.steps_per_rev, "steps >= 1");
+    if (p.verify.revs < 1 || p.verify.steps_per_rev < 1) {
+      throw InputError(where("verify"), "", "revs and steps_per_rev of at least 1");
+    }
+    v->finish();
+  }
+  o->finish();
+  pc.design = design_of(base);
+  return pc;
+}
+
+std::string design_yaml(const ProblemConfig& pc, const std::vector<double>& x,
+                        const std::vector<std::string>& choice_values, double rpm_lo,
+                        double rpm_top, double rpm_step, int modes) {
+  const auto& p = pc.settings;
+  YAML::Node root = YAML::Load(pc.yaml_text);
+  for (std::size_t i = 0; i < p.variables.size(); ++i)
+    set(root, p.variables[i].key, exact(x[i]));
+  for (std::size_t i = 0; i < p.choices.size(); ++i)
+    set(root, p.choices[i].key, choice_values[i]);
+  root.remove("optimize");
+  YAML::Node name = root["name"];
+  root["name"] =
+      (name ? name.as<std::string>() : fs::path(pc.config_path).stem().string()) + "-best";
+  YAML::Node modal = root["modal"];
+  modal["rpm_min"] = exact(rpm_lo);
+  modal["rpm_max"] = exact(rpm_top);
+  modal["rpm_step"] = exact(rpm_step);
+  modal["modes"] = std::to_string(modes);
+  if (root["aero"] && root["aero"]["airfoil"] && pc.base.aero.present) {
+    // the table where the config's reader finds it, so that best.yaml runs from anywhere
+    try {
+      Case located = pc.base;
+      located.config_path = pc.config_path;
+      root["aero"]["airfoil"] = fs::absolute(resolve_airfoil(located)).lexically_normal().string();
+    } catch (const InputError&) {
+      // not found: left as written (the aerodynamic run that needs it says so)
+    }
+  }
+  std::ostringstream os;
+  os << "# Best design of vawt-optimize on " << pc.config_path << "\n"
+     << "#   vawt-modal best.yaml --out DIR --plot; vawt-transient best.yaml --out DIR\n"
+     << YAML::Dump(root) << "\n";
+  return os.str();
+}
+
+}  // namespace vawt::io

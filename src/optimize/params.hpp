@@ -1,0 +1,93 @@
+#pragma once
+/// \file
+/// The Params of a design search (vawt-optimize, optimize/problem.hpp): the design that the modal
+/// analysis of a candidate reads (as the input specs of the blade, so that a variable changes an
+/// input and the blade is built again), the design variables bound to it, the objective, the
+/// constraints, the search and the verification settings. io builds them from a config's
+/// "optimize" section (io/problem_config.hpp); the search only sets values through the bindings,
+/// it never sees YAML.
+///
+/// Usage:
+///   vawt::optimize::Design d = base;
+///   problem.variables[0].set(d, 0.004);  // section.wall_thickness_m = 4 mm
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "beam/params.hpp"
+#include "geometry/blade_path.hpp"
+#include "modal/settings.hpp"
+#include "section/spec.hpp"
+
+namespace vawt::optimize {
+
+/// One candidate: what its modal analysis and strength check read.
+struct Design {
+  int blades = 2;                              ///< [-]
+  double rotor_speed_rpm = 0.0;                ///< operating speed [rpm] (a band may follow it)
+  geometry::PathSpec path;                     ///< blade shape
+  std::vector<section::SectionSpec> sections;  ///< stations
+  beam::BeamOptions beam;                      ///< mesh, tension model
+  modal::ModalSettings modal;                  ///< Coriolis, stiffness switches (the config's)
+};
+
+enum class Objective { kMass, kMassPerSweptArea, kMinMargin, kWeighted };
+
+/// A numeric design variable: a named accessor on the Design (io binds a config key to it).
+struct Variable {
+  std::string key;                  ///< dotted config path, e.g. "section.wall_thickness_m"
+  double lower = 0.0, upper = 0.0;  ///< bounds [the key's unit]
+  double start = 0.0;               ///< the config's value, clamped into the bounds
+  std::function<void(Design&, double)> set;  ///< writes a value into the design
+};
+
+/// A key searched by running each value (a material, the number of blades).
+struct Choice {
+  std::string key;
+  std::vector<std::string> values;  ///< as written in the config
+  /// Applies values[i] to the design (io checked every value when it bound the key).
+  std::function<void(Design&, std::size_t)> set;
+};
+
+struct Constraints {
+  int modes = 4;                                ///< first k tracked modes checked [-]
+  int harmonics = 6;                            ///< nP, n = 1..N (0: no margin constraint) [-]
+  double margin_percent = 10.0;                 ///< required margin [%] (0: none)
+  double band_lo_rpm = 0.0, band_hi_rpm = 0.0;  ///< operating band [rpm]
+  /// Without band_rpm the band is rotor_speed_rpm -+ band_percent (so it follows a rotor-speed
+  /// variable; band_percent 0: the operating speed alone).
+  bool band_follows_speed = true;
+  double band_percent = 10.0;           ///< [%]
+  double band_step_rpm = 1.0;           ///< speed step over the band [rpm]
+  double min_first_frequency_hz = 0.0;  ///< 0: none
+  double overspeed_rpm = 0.0;           ///< 0: none
+  double safety_factor = 0.0;           ///< root stress constraint (0: none)
+  double allowable_stress_pa = 0.0;     ///< 0: the material's yield stress
+};
+
+struct SearchSettings {
+  std::string global = "direct-l";  ///< direct-l | isres | crs2 | none
+  std::string local = "cobyla";     ///< cobyla | bobyqa | none
+  int max_evals = 500;              ///< evaluations in all (split over the choice combinations)
+  double global_share = 0.6;        ///< share of a combination's budget for the global stage
+  unsigned seed = 1;                ///< for the stochastic global algorithms
+  double xtol = 1e-6;               ///< local stage: relative tolerance on the scaled variables
+};
+
+struct VerifySettings {
+  std::vector<double> wind_speeds_mps;  ///< empty: the config's wind
+  int revs = 6, steps_per_rev = 20;
+};
+
+/// Everything a search is asked (the config's optimize section).
+struct ProblemSettings {
+  Objective objective = Objective::kMass;
+  double weight_mass = 1.0, weight_margin = 1.0;  ///< weighted objective [-]
+  std::vector<Variable> variables;
+  std::vector<Choice> choices;
+  Constraints constraints;
+  SearchSettings search;
+  VerifySettings verify;
+};
+
+}  // namespace vawt::optimize

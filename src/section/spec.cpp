@@ -1,0 +1,54 @@
+#include "section/spec.hpp"
+
+namespace vawt::section {
+
+bool PropertyOverrides::any() const {
+  return EA || EI_flat || EI_edge || GJ || GA || GA_flat || GA_edge || mass || x_alpha || x_n ||
+         radius_of_gyration || lambda || d0 || x_te || youngs_modulus || chord;
+}
+
+void apply(const PropertyOverrides& o, SectionProperties& p) {
+  if (o.EA) p.EA = *o.EA;
+  if (o.EI_flat) p.EI_flat = *o.EI_flat;
+  if (o.EI_edge) p.EI_edge = *o.EI_edge;
+  if (o.GJ) p.GJ = *o.GJ;
+  if (o.GA) p.GA_flat = p.GA_edge = *o.GA;
+  if (o.GA_flat) p.GA_flat = *o.GA_flat;
+  if (o.GA_edge) p.GA_edge = *o.GA_edge;
+  if (o.mass) p.mass = *o.mass;
+  if (o.x_alpha) p.x_alpha = *o.x_alpha;
+  if (o.x_n) p.x_n = *o.x_n;
+  if (o.radius_of_gyration) p.r_alpha = *o.radius_of_gyration / p.semichord();
+  if (o.lambda) p.lambda = *o.lambda;
+  if (o.d0) p.d0 = *o.d0;
+  if (o.x_te) p.x_te = *o.x_te;
+  if (o.youngs_modulus) p.youngs_modulus = *o.youngs_modulus;
+  if (o.chord) p.chord = *o.chord;
+}
+
+BuiltSection build_section(const SectionSpec& spec) {
+  BuiltSection out;
+  if (spec.kind == SectionSpec::Kind::kNacaShell) {
+    NacaShellResult res = compute_naca_shell(spec.shell, spec.where);
+    out.props = res.props;
+    out.walls = res.walls;
+  } else {
+    SectionProperties p = spec.direct.props;
+    p.r_alpha = spec.direct.radius_of_gyration / p.semichord();
+    p.x_te = spec.direct.x_te ? *spec.direct.x_te : p.d0 - 0.75 * p.chord;
+    out.props = p;
+  }
+  out.computed = out.props;
+  apply(spec.overrides, out.props);
+  validate(out.props, spec.where);
+  return out;
+}
+
+SectionTable build_sections(const std::vector<SectionSpec>& specs) {
+  std::vector<SectionTable::Station> st;
+  for (const SectionSpec& s : specs)
+    st.push_back({s.s_over_l, build_section(s).props});
+  return SectionTable(std::move(st));
+}
+
+}  // namespace vawt::section

@@ -1,0 +1,140 @@
+// The drivers' orchestration: one operating point built from a case and its command-line
+// overrides, the aerodynamic Params with their table, the damping's reference frequency, and a
+// short rigid run whose recorded CP follows from its own torque.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/units.hpp"
+#include "drivers/aeroelastic_study.hpp"
+#include "drivers/rigid_study.hpp"
+#include "drivers/setup.hpp"
+#include "io/config.hpp"
+#include "modal/eigen_solver.hpp"
+#include "test_util.hpp"
+
+using namespace vawt;
+
+namespace {
+
+io::Case sandia() {
+  io::LoadOptions lo;
+  lo.data_dir = test::shared_path("data");
+  return io::load_case(test::source_path("configs/sandia-17m.yaml"), lo);
+}
+
+/// Runs f and returns the InputError's message ("" if none was thrown).
+template <class F>
+std::string input_error(F&& f) {
+  try {
+    f();
+  } catch (const core::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(OperatingPoint, OneTimeStepFromTheRotorSpeed) {
+  io::Case c = sandia();
+  io::Overrides o;
+  o.steps_per_rev = 24;
+  o.revs = 3;
+  o.tsr = 4.0;
+  io::apply_overrides(c, o);
+  const double omega = core::rpm_to_rad_s(c.rotor_speed_rpm);
+  ASSERT_EQ(c.wind_speeds.size(), 1u);
+  // U = R Omega / TSR with R the equator radius of the Sandia blade (8.365 m)
+  EXPECT_REL_NEAR(c.wind_speeds[0], 8.365 * omega / 4.0, 1e-12, "R Omega / TSR");
+  const core::OperatingPoint op = io::operating_point(c, c.wind_speeds[0]);
+  EXPECT_DOUBLE_EQ(op.omega, omega);
+  // 24 steps make one revolution: 24 dt Omega = 2 pi
+  EXPECT_REL_NEAR(24.0 * op.dt * op.omega, core::two_pi, 1e-15, "one revolution");
+  EXPECT_EQ(io::step_count(c), 72);
+  EXPECT_DOUBLE_EQ(op.wind.reference_speed(), c.wind_speeds[0]);
+}
+
+TEST(OperatingPoint, OverridesAreValidatedNamingTheFlag) {
+  auto with = [](auto set) {
+    io::Case c = sandia();
+    io::Overrides o;
+    set(o);
+    return input_error([&] { io::apply_overrides(c, o); });
+  };
+  EXPECT_NE(with([](io::Overrides& o) { o.steps_per_rev = 0; }).find("--steps-per-rev"),
+            std::string::npos);
+  EXPECT_NE(with([](io::Overrides& o) {
+              o.rpm_min = 70.0;
+              o.rpm_max = 60.0;
+            }).find("--rpm-max"),
+            std::string::npos);
+  EXPECT_NE(with([](io::Overrides& o) {
+              o.tsr = 4.0;
+              o.wind_speed_mps = 9.0;
+            }).find("at most one"),
+            std::string::npos);
+  EXPECT_NE(with([](io::Overrides& o) { o.mesh_elements = 1; }).find("--mesh-elements"),
+            std::string::npos);
+  EXPECT_EQ(with([](io::Overrides& o) { o.wind_sweep_mps = {8.0, 12.0}; }), "");
+  EXPECT_NE(input_error([] { io::parse_list("5:3:1", "--tsr-sweep"); }).find("--tsr-sweep"),
+            std::string::npos);
+  EXPECT_EQ(io::parse_list("3:4:0.5", "--tsr-sweep"), (std::vector<double>{3.0, 3.5, 4.0}));
+}
+
+TEST(Setup, AirfoilIsReadOnlyByTheAerodynamicDriver) {
+  // A config whose airfoil file does not exist loads (a modal run never reads it); the rigid
+  // run's settings then name the key and the file.
+  const std::string yaml = R"(
+rotor: {blades: 2, rotor_speed_rpm: 50}
+geometry: {type: straight, radius_m: 3, height_m: 10}
+aero: {airfoil: no-such-table.dat, chord_m: 0.3, elements: 4}
+wind: {tsr: 4}
+)";
+  const io::Case c = io::load_case_from_string(yaml, "missing-airfoil.yaml");
+  EXPECT_EQ(c.aero.airfoil, "no-such-table.dat");
+  const std::string msg = input_error([&] { (void)drivers::rigid_settings(c); });
+  EXPECT_NE(msg.find("aero.airfoil"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("no-such-table.dat"), std::string::npos) << msg;
+}
+
+TEST(Setup, DampingReferenceIsTheModeFrequencyAtTheRotorSpeed) {
+  io::Case c = sandia();
+  c.beam.elements = 40;
+  const beam::BeamModel model = drivers::blade_model(c);
+  const double omega = io::rotor_speed(c);
+  modal::ModalSettings ms;
+  ms.modes = 4;
+  modal::SparseModalSolver solver(model);
+  const modal::ModalResult r = solver.solve(omega, ms);
+  // the same engine, the same settings: the same 4th frequency to round-off
+  EXPECT_REL_NEAR(drivers::damping_reference_frequency(model, omega, 4, true, {}),
+                  r.modes.back().omega, 1e-12, "same solve");
+}
+
+TEST(RigidRun, RecordedCoefficientsFollowFromTheTorque) {
+  io::Case c = sandia();
+  io::Overrides o;
+  o.revs = 1;
+  o.steps_per_rev = 8;
+  o.aero_elements = 4;
+  io::apply_overrides(c, o);
+  drivers::RigidSettings s = drivers::rigid_settings(c);
+  s.progress = false;
+  s.snapshots_deg.clear();
+  const core::OperatingPoint op = io::operating_point(c, c.wind_speeds.front());
+  const drivers::RigidRun run = drivers::run_rigid(s, op, nullptr);
+  ASSERT_EQ(run.steps.size(), 8u);
+  const double U = op.wind.reference_speed();
+  const double q_area = 0.5 * s.params.air_density * s.params.path->swept_area();
+  double mean_torque = 0.0;
+  for (const auto& st : run.steps) {
+    // CP = Omega Q / (rho A U^3 / 2) at every step (thesis eq. 3.16)
+    EXPECT_REL_NEAR(st.cp, op.omega * st.torque / (q_area * U * U * U), 1e-12, "CP definition");
+    mean_torque += st.torque / 8.0;
+  }
+  EXPECT_REL_NEAR(run.mean_torque, mean_torque, 1e-12, "the last (only) revolution's mean");
+  // CQ = Q / (rho A R U^2 / 2) and CP = TSR CQ
+  EXPECT_REL_NEAR(run.cp, run.tsr * run.cq, 1e-12, "CP = TSR CQ");
+}

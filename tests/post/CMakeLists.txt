@@ -1,0 +1,1 @@
+vawt_test(post unit SOURCES unit_post.cpp DEPS vawt::post)
