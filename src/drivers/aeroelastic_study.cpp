@@ -9,6 +9,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "aero/performance.hpp"
 #include "core/error.hpp"
 #include "core/frames.hpp"
 #include "core/units.hpp"
@@ -57,7 +58,7 @@ AeroelasticRun run_aeroelastic(const beam::BeamModel& model, const AeroelasticSe
   AeroelasticRun run;
   run.wind_speed = wind_speed;
   const double R = rs.params.path->max_radius();
-  run.tsr = R * op.omega / wind_speed;
+  run.tsr = aero::tip_speed_ratio(R, op.omega, wind_speed);
   run.beta = sim.damping_beta();
   run.omega_ref = sim.reference_frequency();
   const long steps = rs.steps;
@@ -72,7 +73,7 @@ AeroelasticRun run_aeroelastic(const beam::BeamModel& model, const AeroelasticSe
   std::sort(profiles.begin(), profiles.end());
   std::size_t next_snap = 0, next_profile = 0;
   const double half_step_deg = 0.5 * core::rad_to_deg(op.omega * op.dt);
-  const double q_area = 0.5 * rs.params.air_density * rs.params.path->swept_area();
+  const double rho = rs.params.air_density, area = rs.params.path->swept_area();
   std::ostringstream label;
   label << "vawt-transient aeroelastic (TSR " << run.tsr << ")";
   Progress progress(label.str(), steps, rs.progress, 2.0);
@@ -106,7 +107,7 @@ AeroelasticRun run_aeroelastic(const beam::BeamModel& model, const AeroelasticSe
     rec.time = sim.time();
     rec.azimuth_deg = core::rad_to_deg(sim.azimuth());
     rec.torque = sim.aero().torque();
-    rec.cp = op.omega * rec.torque / (q_area * std::pow(wind_speed, 3));
+    rec.cp = aero::power_coefficient(op.omega * rec.torque, rho, area, wind_speed);
     for (int b = 0; b < rs.params.blades; ++b) {
       BladeRecord br;
       // state after the substeps belongs to t + dt; the loads to t: report both at t + dt's
@@ -200,7 +201,7 @@ AeroelasticRun run_aeroelastic(const beam::BeamModel& model, const AeroelasticSe
     r.eq_v_range = wv.range();
     r.root_tau_mean = post::window_stats(tau.data(), spr).mean;
     r.root_te_vibratory = post::window_stats(ste.data(), spr).amplitude();
-    r.cp = op.omega * r.torque_mean / (q_area * std::pow(wind_speed, 3));
+    r.cp = aero::power_coefficient(op.omega * r.torque_mean, rho, area, wind_speed);
     run.revolutions.push_back(r);
   }
   if (!run.revolutions.empty()) {

@@ -7,6 +7,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "aero/performance.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"
 #include "drivers/progress.hpp"
@@ -37,8 +38,8 @@ RigidRun run_rigid(const RigidSettings& s, const core::OperatingPoint& op, io::S
   RigidRun run;
   run.wind_speed = wind_speed;
   const double R = s.params.path->max_radius();
-  run.tsr = op.omega > 0.0 ? R * op.omega / wind_speed : 0.0;
-  const double q_area = 0.5 * s.params.air_density * model.swept_area();
+  run.tsr = op.omega > 0.0 ? aero::tip_speed_ratio(R, op.omega, wind_speed) : 0.0;
+  const double rho = s.params.air_density, area = model.swept_area();
   const double L = s.params.path->length();
   // stations: the element whose midpoint is nearest
   std::vector<std::size_t> station_elem;
@@ -74,7 +75,7 @@ RigidRun run_rigid(const RigidSettings& s, const core::OperatingPoint& op, io::S
     r.azimuth_deg = core::rad_to_deg(model.azimuth());
     r.torque = model.torque();
     r.power = model.power();
-    r.cp = r.power / (q_area * wind_speed * wind_speed * wind_speed);
+    r.cp = aero::power_coefficient(r.power, rho, area, wind_speed);
     run.steps.push_back(r);
     if (n >= last_rev_begin) {
       sum_torque += r.torque;
@@ -108,8 +109,8 @@ RigidRun run_rigid(const RigidSettings& s, const core::OperatingPoint& op, io::S
   progress.finish();
   run.mean_torque = n_avg > 0 ? sum_torque / static_cast<double>(n_avg) : 0.0;
   run.mean_power = op.omega * run.mean_torque;
-  run.cp = run.mean_power / (q_area * std::pow(wind_speed, 3));
-  run.cq = run.mean_torque / (q_area * R * wind_speed * wind_speed);
+  run.cp = aero::power_coefficient(run.mean_power, rho, area, wind_speed);
+  run.cq = aero::torque_coefficient(run.mean_torque, rho, area, R, wind_speed);
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   run.interactions = model.interactions();
   run.re_clamped_low = model.re_clamped_low();
@@ -198,7 +199,7 @@ void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vec
     // CP, CQ and torque averaged over each revolution (thesis eq. 3.16)
     io::CsvWriter csv(out.file("revolutions.csv"),
                       {"tsr", "revolution", "torque_mean_nm", "power_mean_w", "cp", "cq"});
-    const double q_area = 0.5 * s.params.air_density * s.params.path->swept_area();
+    const double rho = s.params.air_density, area = s.params.path->swept_area();
     const double R = s.params.path->max_radius();
     const auto spr = static_cast<std::size_t>(std::max(1, s.steps_per_rev));
     const double omega = io::rotor_speed(c);
@@ -210,8 +211,9 @@ void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vec
           tq += r.steps[i].torque;
         tq /= static_cast<double>(spr);
         const double u = r.wind_speed;
-        csv.row(r.tsr, k / spr + 1, tq, omega * tq, omega * tq / (q_area * u * u * u),
-                tq / (q_area * R * u * u));
+        csv.row(r.tsr, k / spr + 1, tq, omega * tq,
+                aero::power_coefficient(omega * tq, rho, area, u),
+                aero::torque_coefficient(tq, rho, area, R, u));
       }
     }
     csv.close();
