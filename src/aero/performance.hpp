@@ -12,15 +12,18 @@
 /// core::WindProfile::reference_speed(). Revolution averages are the caller's: pass the mean power
 /// or torque.
 ///
-/// Floating point: the operations are written in the order the tools' outputs were produced with
-/// (rho/2 A_F first, then the speeds, U_inf^3 as std::pow(U_inf, 3)), so that switching a call
-/// site to these functions leaves its output files byte-identical. Do not "simplify" them.
+/// Floating point: the operations are written in the order most of the tools' call sites used
+/// (rho/2 A_F first, then the speeds, U_inf^3 as std::pow(U_inf, 3)). Two call sites used
+/// U_inf * U_inf * U_inf (the rigid run's per-step CP and its revolutions.csv), which can differ
+/// in the last bit; their 10-digit CSV columns came out unchanged (scripts/regression --exact).
 ///
 /// Usage:
 ///   const double cp = vawt::aero::power_coefficient(omega * torque, p.air_density,
 ///                                                   model.swept_area(), u_inf);
 ///   const double u = vawt::aero::wind_speed_for_tsr(path->max_radius(), omega, 4.36);
 #include <cmath>
+
+#include "core/operating_point.hpp"
 
 namespace vawt::aero {
 
@@ -38,14 +41,8 @@ inline double torque_coefficient(double torque, double air_density, double swept
   return torque / (0.5 * air_density * swept_area * radius * wind_speed * wind_speed);
 }
 
-/// TSR = radius omega / wind_speed [-]; radius [m], omega [rad/s], wind_speed [m/s].
-inline double tip_speed_ratio(double radius, double omega, double wind_speed) {
-  return radius * omega / wind_speed;
-}
-
-/// U_inf = radius omega / tsr [m/s]; radius [m], omega [rad/s], tsr [-].
-inline double wind_speed_for_tsr(double radius, double omega, double tsr) {
-  return radius * omega / tsr;
-}
+/// TSR and its wind speed: defined with the operating point (core/operating_point.hpp).
+using core::tip_speed_ratio;
+using core::wind_speed_for_tsr;
 
 }  // namespace vawt::aero

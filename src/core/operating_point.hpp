@@ -1,8 +1,9 @@
 #pragma once
 /// \file
-/// The operating point of a run, built once by the driver (io/run_settings.hpp) and read by every
-/// engine: rotor speed, wind, time step. SI units; the rpm, mph and per-revolution forms the user
-/// writes are converted at the edge (io) and nowhere else.
+/// The operating point of a run, built once from the validated case (io::operating_point) and
+/// read by every engine: rotor speed, wind, time step. SI units; the rpm, mph and per-revolution
+/// forms the user writes are converted at the edge (io) and nowhere else. The tip-speed ratio
+/// that relates them is defined here once (aero/performance.hpp uses the same functions).
 ///
 /// Frames: inertial <i, j, k> with i downwind and j up the rotor axis (SPEC.md §1); the rotor
 /// turns at +omega about j, so a blade at azimuth theta = omega t.
@@ -44,6 +45,16 @@ struct OperatingPoint {
 /// The time step of steps_per_rev steps per revolution at rotor speed omega [rad/s] -> [s].
 inline double time_step(double omega, int steps_per_rev) {
   return two_pi / (omega * steps_per_rev);
+}
+
+/// TSR = radius omega / wind_speed [-]; radius [m], omega [rad/s], wind_speed [m/s].
+inline double tip_speed_ratio(double radius, double omega, double wind_speed) {
+  return radius * omega / wind_speed;
+}
+
+/// U_inf = radius omega / tsr [m/s]; radius [m], omega [rad/s], tsr [-].
+inline double wind_speed_for_tsr(double radius, double omega, double tsr) {
+  return radius * omega / tsr;
 }
 
 }  // namespace vawt::core

@@ -16,16 +16,16 @@ enum class InitialState {
 };
 
 struct CouplingSettings {
-  InitialState initial = InitialState::kStatic;
-  int substeps = 10;            ///< structural steps per aerodynamic step [-]
-  double damping_ratio = 0.05;  ///< zeta of the stiffness-proportional damping [-]
+  InitialState initial = InitialState::kStatic;  ///< where the structure starts
+  int substeps = 10;                             ///< structural steps per aerodynamic step [-]
+  double damping_ratio = 0.05;                   ///< zeta of the stiffness-proportional damping [-]
   /// omega_ref, where the damping reaches zeta: beta = 2 zeta / omega_ref [rad/s]. The driver
   /// computes it (a natural frequency of the blade at the rotor speed); 0 with zeta > 0 is an
   /// error.
   double damping_reference_frequency = 0.0;
-  bool coriolis = true;           ///< C in the structure
-  beam::StiffnessTerms terms;     ///< K_D, K_DD
-  bool aero_loads = true;         ///< false: centrifugal load only (tests)
+  bool coriolis = true;           ///< the Coriolis matrix C in the structure [switch]
+  beam::StiffnessTerms terms;     ///< softening K_D, stiffening K_DD [switches]
+  bool aero_loads = true;         ///< false: centrifugal load only (tests) [switch]
   bool feedback = true;           ///< structure -> aerodynamics (false: rigid-blade aerodynamics)
   double runaway_fraction = 0.1;  ///< stop when a translation exceeds this fraction of the blade
                                   ///< length [-]

@@ -1,7 +1,5 @@
 #include "drivers/aeroelastic_study.hpp"
 
-#include <fftw3.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -56,6 +54,7 @@ AeroelasticRun run_aeroelastic(const beam::BeamModel& model, const AeroelasticSe
   }
   coupling::AeroelasticSimulation sim(model, rs.params, op, cs);
   AeroelasticRun run;
+  run.op = op;
   run.wind_speed = wind_speed;
   const double R = rs.params.path->max_radius();
   run.tsr = aero::tip_speed_ratio(R, op.omega, wind_speed);
@@ -120,8 +119,9 @@ AeroelasticRun run_aeroelastic(const beam::BeamModel& model, const AeroelasticSe
       br.root_strain_ea = beam::axial_strain(root, br.root_tau, br.root_m1, br.root_m2, 0.0, 0.0);
       br.root_strain_te =
           beam::axial_strain(root, br.root_tau, br.root_m1, br.root_m2, root.x_te, 0.0);
-      br.root_stress_ea = root.youngs_modulus * br.root_strain_ea;
-      br.root_stress_te = root.youngs_modulus * br.root_strain_te;
+      br.root_stress_ea = beam::axial_stress(root, br.root_tau, br.root_m1, br.root_m2, 0.0, 0.0);
+      br.root_stress_te =
+          beam::axial_stress(root, br.root_tau, br.root_m1, br.root_m2, root.x_te, 0.0);
       for (std::size_t i = 0; i < rs.stations.size(); ++i) {
         const coupling::Vec6 fs = sim.section(b, rs.stations[i] * L).f;
         const auto& p = st_props[i];
@@ -369,8 +369,8 @@ void write_aeroelastic_study(const io::Case& c, const beam::BeamModel& model,
       ch[4].push_back(b.root_stress_te);
       ch[5].push_back(b.root_tau);
     }
-    const double omega = io::rotor_speed(c);
-    const double dt = core::time_step(omega, rs.steps_per_rev);
+    const double omega = main.op.omega;
+    const double dt = main.op.dt;
     std::vector<std::vector<std::pair<double, double>>> sp;
     for (const auto& x : ch)
       sp.push_back(post::amplitude_spectrum(x, dt));

@@ -62,7 +62,9 @@ struct StressProfile {  ///< along the blade at one azimuth
 using post::RevolutionStats;
 
 struct AeroelasticRun {
-  double tsr = 0.0, wind_speed = 0.0;
+  core::OperatingPoint op;  ///< the run's operating point (rotor speed, wind, time step)
+  double tsr = 0.0;         ///< R Omega / U_inf [-]
+  double wind_speed = 0.0;  ///< U_inf [m/s]
   std::vector<AeroelasticRecord> records;
   std::vector<StressProfile> profiles;
   std::vector<RevolutionStats> revolutions;

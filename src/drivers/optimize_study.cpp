@@ -50,8 +50,10 @@ std::string limiting_constraint(const optimize::Problem& p, const optimize::Eval
   return os.str();
 }
 
-DesignSearch load_design_search(const std::string& config_path, const io::LoadOptions& options) {
+DesignSearch load_design_search(const std::string& config_path, const io::LoadOptions& options,
+                                const io::Overrides& overrides) {
   io::ProblemConfig pc = io::load_problem(config_path, options);
+  io::apply_overrides(pc, overrides);
   optimize::Problem problem(pc.settings, pc.design, pc.config_path);
   return {std::move(pc), std::move(problem), options};
 }

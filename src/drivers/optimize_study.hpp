@@ -22,8 +22,8 @@ namespace vawt::drivers {
 
 /// A design search read from a config: its Params (io) and the problem built on them.
 struct DesignSearch {
-  io::ProblemConfig config;
-  optimize::Problem problem;
+  io::ProblemConfig config;      ///< the Params as read (and the case they came from)
+  optimize::Problem problem;     ///< the problem built on them
   io::LoadOptions load_options;  ///< where the config's data files are looked for
   /// best.yaml of an evaluated design: the config with its variables and choices set, the modal
   /// sweep over the band and overspeed (io::design_yaml).
@@ -32,12 +32,15 @@ struct DesignSearch {
   io::Case best_case(const optimize::Evaluation& e) const;
 };
 
-/// Reads the config's optimize section (io::load_problem) and builds the problem.
-DesignSearch load_design_search(const std::string& config_path,
-                                const io::LoadOptions& options = {});
+/// Reads the config's optimize section (io::load_problem), applies the command line's search
+/// options (io::apply_overrides) and builds the problem.
+DesignSearch load_design_search(const std::string& config_path, const io::LoadOptions& options = {},
+                                const io::Overrides& overrides = {});
 
 struct VerifyRun {
-  double wind_speed = 0.0, tsr = 0.0, cp = 0.0;
+  double wind_speed = 0.0;         ///< U_inf [m/s]
+  double tsr = 0.0;                ///< R Omega / U_inf [-]
+  double cp = 0.0;                 ///< after the start-up revolutions [-]
   double root_te_vibratory = 0.0;  ///< [Pa]
   double equator_u_mean = 0.0;     ///< [m]
   double root_tau_mean = 0.0;      ///< [N]

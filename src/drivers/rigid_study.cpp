@@ -12,6 +12,7 @@
 #include "core/units.hpp"
 #include "drivers/progress.hpp"
 #include "drivers/setup.hpp"
+#include "post/revolutions.hpp"
 
 namespace vawt::drivers {
 
@@ -36,6 +37,7 @@ RigidRun run_rigid(const RigidSettings& s, const core::OperatingPoint& op, io::S
   const auto t0 = std::chrono::steady_clock::now();
   aero::VortexModel model(s.params, op);
   RigidRun run;
+  run.op = op;
   run.wind_speed = wind_speed;
   const double R = s.params.path->max_radius();
   run.tsr = op.omega > 0.0 ? aero::tip_speed_ratio(R, op.omega, wind_speed) : 0.0;
@@ -202,14 +204,14 @@ void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vec
     const double rho = s.params.air_density, area = s.params.path->swept_area();
     const double R = s.params.path->max_radius();
     const auto spr = static_cast<std::size_t>(std::max(1, s.steps_per_rev));
-    const double omega = io::rotor_speed(c);
     for (const auto& r : runs) {
+      const double omega = r.op.omega;
       if (!(omega > 0.0)) continue;
+      std::vector<double> torque;
+      for (const auto& st : r.steps)
+        torque.push_back(st.torque);
       for (std::size_t k = 0; k + spr <= r.steps.size(); k += spr) {
-        double tq = 0.0;
-        for (std::size_t i = k; i < k + spr; ++i)
-          tq += r.steps[i].torque;
-        tq /= static_cast<double>(spr);
+        const double tq = post::mean(torque.data() + k, spr);
         const double u = r.wind_speed;
         csv.row(r.tsr, k / spr + 1, tq, omega * tq,
                 aero::power_coefficient(omega * tq, rho, area, u),

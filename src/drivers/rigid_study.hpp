@@ -48,6 +48,7 @@ struct StationRecord {
 };
 
 struct RigidRun {
+  core::OperatingPoint op;   ///< the run's operating point (rotor speed, wind, time step)
   double tsr = 0.0;          ///< R Omega / U_inf [-] (0 for a rotor at rest)
   double wind_speed = 0.0;   ///< [m/s]
   double cp = 0.0;           ///< CP averaged over the last revolution [-]

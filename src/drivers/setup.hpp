@@ -2,7 +2,9 @@
 /// \file
 /// What every driver builds from a case before it runs an engine: the blade's structural model,
 /// the aerodynamic Params with their airfoil table loaded, and the reference frequency of the
-/// structural damping. The drivers own these (io describes, the drivers build, the engines run).
+/// structural damping. The drivers own these: io turns the config into Params and value types
+/// (the blade path and section table are values it makes from the specs), the drivers build the
+/// engines' models from them and run the engines.
 ///
 /// Usage:
 ///   vawt::beam::BeamModel model = vawt::drivers::blade_model(c);

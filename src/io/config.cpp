@@ -511,7 +511,7 @@ TransientConfig read_transient(const std::optional<Node>& t) {
 
 /// U = R_max Omega / tsr [m/s].
 double wind_for_tsr(const Case& c, double tsr) {
-  return c.path->max_radius() * rotor_speed(c) / tsr;
+  return core::wind_speed_for_tsr(c.path->max_radius(), rotor_speed(c), tsr);
 }
 
 Case read_case(const Node& root, const std::string& file, const LoadOptions& opt) {
@@ -703,6 +703,10 @@ void apply_overrides(Case& c, const Overrides& o) {
     c.aero.params.elements = *o.aero_elements;
   }
   if (o.substeps) {
+    if (o.rigid) {
+      throw InputError("--substeps", std::to_string(*o.substeps),
+                       "no --substeps with --rigid (there is no structure)");
+    }
     if (*o.substeps < 1) throw InputError("--substeps", std::to_string(*o.substeps), "at least 1");
     c.transient.coupling.substeps = *o.substeps;
   }
@@ -745,6 +749,12 @@ void apply_overrides(Case& c, const Overrides& o) {
                        "a positive speed");
     }
     c.wind_speeds = {u};
+  }
+}
+
+void validate_structure(const Case& c) {
+  if (!c.has_section) {
+    throw InputError(c.config_path + ": section", "", "the blade's section for the structure");
   }
 }
 

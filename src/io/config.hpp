@@ -144,12 +144,20 @@ struct Overrides {
   std::optional<int> aero_elements;        ///< --elements
   std::optional<int> substeps;             ///< --substeps
   std::optional<int> threads;              ///< --threads (the sweep's or the wake's)
+  bool rigid = false;                      ///< --rigid (no structure: no --substeps)
+  // design search (vawt-optimize; applied by apply_overrides(ProblemConfig&, ...))
+  std::optional<int> max_evals;  ///< --max-evals
+  std::optional<int> seed;       ///< --seed
+  std::string algorithm;         ///< --algorithm GLOBAL+LOCAL ("": the config's)
 };
 
 /// Applies the command-line options to the case and validates them (core::InputError naming the
 /// flag, the value and what was expected); fills Case::wind_speeds from the options or the
 /// config's wind section.
 void apply_overrides(Case& c, const Overrides& o);
+
+/// Checks that the case has what the structure needs (a section), naming the key.
+void validate_structure(const Case& c);
 
 /// "A:B:STEP" or "X,Y,Z" (positive values, 1 to 200 of them); InputError naming `flag`.
 std::vector<double> parse_list(const std::string& text, const std::string& flag);

@@ -26,6 +26,8 @@ using optimize::Design;
 
 namespace {
 
+YAML::Node find(const YAML::Node& root, const std::string& key);
+
 using Setter = std::function<void(Design&, double)>;
 
 /// A key bound to the design: its value in the base design and how to set it.
@@ -227,9 +229,81 @@ optimize::Choice bind_choice(const std::string& key, const std::vector<std::stri
     ch.set = [n](Design& d, std::size_t i) { d.blades = n[i]; };
     return ch;
   }
+  // switches and counts: each value parsed now, applied by index
+  auto text_choice = [&](const std::vector<std::string>& allowed, auto apply) {
+    for (const std::string& v : values) {
+      if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+        std::string list;
+        for (const auto& a : allowed)
+          list += (list.empty() ? "" : ", ") + a;
+        throw InputError(where, v, "one of " + list);
+      }
+    }
+    ch.set = [values, apply](Design& d, std::size_t i) { apply(d, values[i]); };
+    return ch;
+  };
+  auto int_choice = [&](int lo, auto apply) {
+    std::vector<int> n;
+    for (const std::string& v : values) {
+      char* end = nullptr;
+      const long k = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || k < lo || k > 1000000) {
+        throw InputError(where, v, "an integer >= " + std::to_string(lo));
+      }
+      n.push_back(static_cast<int>(k));
+    }
+    ch.set = [n, apply](Design& d, std::size_t i) { apply(d, n[i]); };
+    return ch;
+  };
+  const std::vector<std::string> booleans = {"true", "false"};
+  if (key == "structure.tension") {
+    return text_choice({"auto", "closed_form", "static"}, [](Design& d, const std::string& v) {
+      d.beam.tension = v == "closed_form" ? beam::TensionModel::kClosedForm
+                       : v == "static"    ? beam::TensionModel::kStatic
+                                          : beam::TensionModel::kAuto;
+    });
+  }
+  if (key == "structure.inertia44") {
+    return text_choice({"default", "thesis"}, [](Design& d, const std::string& v) {
+      d.beam.thesis_inertia44 = v == "thesis";
+    });
+  }
+  if (key == "structure.mass_offset") {
+    return text_choice(booleans,
+                       [](Design& d, const std::string& v) { d.beam.mass_offset = v == "true"; });
+  }
+  if (key == "modal.coriolis") {
+    return text_choice(booleans,
+                       [](Design& d, const std::string& v) { d.modal.coriolis = v == "true"; });
+  }
+  if (key == "modal.stiffening") {
+    return text_choice(
+        booleans, [](Design& d, const std::string& v) { d.modal.terms.stiffening = v == "true"; });
+  }
+  if (key == "modal.softening") {
+    return text_choice(
+        booleans, [](Design& d, const std::string& v) { d.modal.terms.softening = v == "true"; });
+  }
+  if (key == "structure.mesh_elements") {
+    return int_choice(2, [](Design& d, int n) { d.beam.elements = n; });
+  }
+  if (key == "structure.gauss_points") {
+    return int_choice(2, [](Design& d, int n) { d.beam.gauss_points = n; });
+  }
+  if (key == "section.panels_per_surface" && c.has_section && !c.section_stations &&
+      c.section_specs.front().kind == section::SectionSpec::Kind::kNacaShell) {
+    return int_choice(16,
+                      [](Design& d, int n) { d.sections.front().shell.panels_per_surface = n; });
+  }
   const std::optional<Binding> b = bind(key, c);
   if (!b) {
-    throw InputError(where, key, std::string("section.material, rotor.blades, or ") + kNumericKeys);
+    throw InputError(where, key,
+                     std::string("section.material, rotor.blades, structure.tension, "
+                                 "structure.inertia44, structure.mass_offset, "
+                                 "structure.mesh_elements, structure.gauss_points, "
+                                 "modal.coriolis, modal.stiffening, modal.softening, "
+                                 "section.panels_per_surface, or ") +
+                         kNumericKeys);
   }
   std::vector<double> x;
   for (const std::string& v : values) {
@@ -272,6 +346,18 @@ void set(YAML::Node& root, const std::string& key, const std::string& value) {
   n[parts.back()] = value;
 }
 
+/// The node at a dotted path (undefined if absent); never modifies the tree.
+YAML::Node find(const YAML::Node& root, const std::string& key) {
+  YAML::Node n;
+  n.reset(root);
+  for (const std::string& part : split_path(key)) {
+    const YAML::Node& cn = n;
+    if (!cn.IsMap() || !cn[part]) return YAML::Node(YAML::NodeType::Undefined);
+    n.reset(cn[part]);
+  }
+  return n;
+}
+
 std::string exact(double v) {
   std::ostringstream os;
   os << std::setprecision(17) << v;
@@ -279,6 +365,44 @@ std::string exact(double v) {
 }
 
 }  // namespace
+
+void apply_overrides(ProblemConfig& pc, const Overrides& o) {
+  optimize::SearchSettings& s = pc.settings.search;
+  if (!o.algorithm.empty()) {
+    const std::vector<std::string> globals = {"direct-l", "isres", "crs2"};
+    const std::vector<std::string> locals = {"cobyla", "bobyqa"};
+    std::string g = "none", l = "none";
+    std::stringstream ss(o.algorithm);
+    std::string item;
+    int parts = 0;
+    while (std::getline(ss, item, '+')) {
+      ++parts;
+      if (std::find(globals.begin(), globals.end(), item) != globals.end() && g == "none") {
+        g = item;
+      } else if (std::find(locals.begin(), locals.end(), item) != locals.end() && l == "none") {
+        l = item;
+      } else if (item != "none") {
+        throw InputError("--algorithm", o.algorithm,
+                         "GLOBAL+LOCAL, GLOBAL or LOCAL with GLOBAL one of direct-l, "
+                         "isres, crs2 and LOCAL one of cobyla, bobyqa");
+      }
+    }
+    if (parts == 0 || (g == "none" && l == "none")) {
+      throw InputError("--algorithm", o.algorithm, "at least one algorithm");
+    }
+    s.global = g;
+    s.local = l;
+  }
+  if (o.max_evals) {
+    if (*o.max_evals < 1)
+      throw InputError("--max-evals", std::to_string(*o.max_evals), "at least 1");
+    s.max_evals = *o.max_evals;
+  }
+  if (o.seed) {
+    if (*o.seed < 0) throw InputError("--seed", std::to_string(*o.seed), "0 or more");
+    s.seed = static_cast<unsigned>(*o.seed);
+  }
+}
 
 optimize::Design design_of(const Case& c) {
   optimize::Design d;
@@ -351,8 +475,22 @@ ProblemConfig load_problem(const std::string& config_path, const LoadOptions& op
         throw InputError(where("variables." + key), YAML::Dump(b),
                          "bounds [lower, upper], lower < upper");
       }
-      const std::optional<Binding> bound = bind(key, base);
-      if (!bound) throw InputError(where("variables." + key), key, kNumericKeys);
+      // a key the config gives (so that best.yaml, written by setting it, is the design
+      // evaluated) and that a design can vary
+      const YAML::Node cur = find(yroot, key);
+      bool numeric = cur && cur.IsScalar();
+      if (numeric) {
+        try {
+          (void)cur.as<double>();
+        } catch (const YAML::Exception&) {
+          numeric = false;
+        }
+      }
+      const std::optional<Binding> bound = numeric ? bind(key, base) : std::nullopt;
+      if (!bound) {
+        throw InputError(where("variables." + key), key,
+                         std::string("a numeric key the config gives, and ") + kNumericKeys);
+      }
       var.start = std::clamp(bound->value, var.lower, var.upper);
       var.set = bound->set;
       p.variables.push_back(var);
@@ -374,6 +512,10 @@ ProblemConfig load_problem(const std::string& config_path, const LoadOptions& op
           throw InputError(where("choices." + key), YAML::Dump(e), "scalar values");
         }
         values.push_back(e.as<std::string>());
+      }
+      if (!find(yroot, key)) {
+        throw InputError(where("choices." + key), key,
+                         "the dotted path of a key present in the config");
       }
       p.choices.push_back(bind_choice(key, values, base, where("choices." + key)));
     }
@@ -424,10 +566,14 @@ ProblemConfig load_problem(const std::string& config_path, const LoadOptions& op
         c->non_negative_or("allowable_stress_pa", 0.0, "a stress in Pa (0: the material's yield)");
     c->finish();
   }
-  if (k.safety_factor > 0.0 && k.allowable_stress_pa == 0.0 &&
-      !(base.section_info.is_object() && base.section_info.value("yield_stress_pa", 0.0) > 0.0)) {
+  const auto& first = base.section_specs.front();
+  const double yield = first.kind == section::SectionSpec::Kind::kNacaShell
+                           ? first.shell.material.yield_stress
+                           : 0.0;
+  if (k.safety_factor > 0.0 && k.allowable_stress_pa == 0.0 && !(yield > 0.0)) {
     throw InputError(where("constraints.allowable_stress_pa"), "",
-                     "an allowable stress: the section's material has no yield stress");
+                     "an allowable stress: the (first station's) section has no material "
+                     "yield stress");
   }
   if (k.overspeed_rpm > 0.0 && !k.band_follows_speed && k.overspeed_rpm < k.band_hi_rpm) {
     throw InputError(where("constraints.overspeed_rpm"), format_number(k.overspeed_rpm),

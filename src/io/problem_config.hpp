@@ -39,6 +39,10 @@ struct ProblemConfig {
 /// Reads and validates the optimize section; core::InputError naming the key otherwise.
 ProblemConfig load_problem(const std::string& config_path, const LoadOptions& options = {});
 
+/// Applies vawt-optimize's options (--algorithm GLOBAL+LOCAL, --max-evals, --seed) to the search
+/// settings, validating each (core::InputError naming the flag).
+void apply_overrides(ProblemConfig& pc, const Overrides& o);
+
 /// The design of a case: rotor, blade shape and sections as given, structure and modal switches.
 optimize::Design design_of(const Case& c);
 

@@ -25,7 +25,7 @@ namespace vawt::optimize {
 struct Design {
   int blades = 2;                              ///< [-]
   double rotor_speed_rpm = 0.0;                ///< operating speed [rpm] (a band may follow it)
-  geometry::PathSpec path;                     ///< blade shape
+  geometry::PathSpec path;                     ///< blade shape, meridional plane (r, z) [m]
   std::vector<section::SectionSpec> sections;  ///< stations
   beam::BeamOptions beam;                      ///< mesh, tension model
   modal::ModalSettings modal;                  ///< Coriolis, stiffness switches (the config's)
@@ -43,7 +43,7 @@ struct Variable {
 
 /// A key searched by running each value (a material, the number of blades).
 struct Choice {
-  std::string key;
+  std::string key;                  ///< dotted config path, e.g. "section.material"
   std::vector<std::string> values;  ///< as written in the config
   /// Applies values[i] to the design (io checked every value when it bound the key).
   std::function<void(Design&, std::size_t)> set;
@@ -75,8 +75,9 @@ struct SearchSettings {
 };
 
 struct VerifySettings {
-  std::vector<double> wind_speeds_mps;  ///< empty: the config's wind
-  int revs = 6, steps_per_rev = 20;
+  std::vector<double> wind_speeds_mps;  ///< [m/s]; empty: the config's wind
+  int revs = 6;                         ///< revolutions of each verification run [-]
+  int steps_per_rev = 20;               ///< aerodynamic steps per revolution [-]
 };
 
 /// Everything a search is asked (the config's optimize section).

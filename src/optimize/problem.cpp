@@ -61,8 +61,8 @@ Problem::Problem(ProblemSettings settings, Design base_design, std::string name)
       search(settings.search),
       verify(settings.verify),
       base(std::move(base_design)) {
-  // Every combination must at least build at the start design (a material without a yield
-  // stress for the stress constraint, a wall thicker than the profile, ...).
+  // Every combination must at least build at the start design (a wall thicker than the profile,
+  // a web outside the section, ...): core::InputError naming the station's key otherwise.
   for (std::size_t i = 0; i < combinations().size(); ++i) {
     const Design d = design(start(), static_cast<int>(i));
     (void)geometry::make_path(d.path);

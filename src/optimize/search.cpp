@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <map>
 #include <ostream>
 
@@ -36,6 +37,10 @@ struct Context {
   std::string stage;
   int budget_left = 0;
   std::map<std::vector<double>, std::size_t> cache;  ///< scaled point -> history index
+  /// An exception from an evaluation that is not a documented design failure (a bug): NLopt's
+  /// wrapper would turn it into a generic failure, so it is kept here, the stage is stopped and
+  /// it is rethrown after NLopt returns.
+  std::exception_ptr bug;
 };
 
 std::vector<double> to_physical(const Problem& p, const std::vector<double>& u) {
@@ -71,7 +76,14 @@ void report(Context& c, const Evaluation& e, std::size_t index) {
 const Evaluation& evaluate(Context& c, const std::vector<double>& u) {
   auto it = c.cache.find(u);
   if (it != c.cache.end()) return c.result->history[it->second];
-  Evaluation e = c.problem->evaluate(to_physical(*c.problem, u), c.combination);
+  Evaluation e;
+  try {
+    e = c.problem->evaluate(to_physical(*c.problem, u), c.combination);
+  } catch (...) {
+    c.bug = std::current_exception();
+    if (c.opt) c.opt->force_stop();
+    throw;
+  }
   const std::size_t index = c.result->history.size();
   const bool improved = c.result->best < 0 || better(e, c.result->best_evaluation());
   c.result->history.push_back(std::move(e));
@@ -156,12 +168,18 @@ void run_stage(Context& c, nlopt::algorithm algo, bool native_constraints, int b
   double f = 0.0;
   try {
     opt.optimize(u, f);
-  } catch (const nlopt::forced_stop&) {
-  } catch (const nlopt::roundoff_limited&) {
-  } catch (const std::invalid_argument& e) {
-    throw core::NumericalError(std::string("NLopt rejected the problem: ") + e.what());
-  } catch (const std::runtime_error&) {
-    // a generic NLopt failure: keep what was evaluated
+  } catch (...) {
+    c.opt = nullptr;
+    if (c.bug) std::rethrow_exception(c.bug);  // our own bug, whatever NLopt made of it
+    try {
+      throw;
+    } catch (const nlopt::forced_stop&) {
+    } catch (const nlopt::roundoff_limited&) {
+    } catch (const std::invalid_argument& e) {
+      throw core::NumericalError(std::string("NLopt rejected the problem: ") + e.what());
+    } catch (const std::runtime_error&) {
+      // a generic NLopt failure: keep what was evaluated
+    }
   }
   c.opt = nullptr;
 }

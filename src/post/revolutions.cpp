@@ -17,6 +17,13 @@ WindowStats window_stats(const double* x, std::size_t n) {
   return w;
 }
 
+double mean(const double* x, std::size_t n) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    sum += x[i];
+  return sum / static_cast<double>(n);
+}
+
 int means_settled_after(const std::vector<RevolutionStats>& revs) {
   if (revs.empty()) return -1;
   const RevolutionStats& last = revs.back();

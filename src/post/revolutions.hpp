@@ -23,13 +23,17 @@ namespace vawt::post {
 
 struct WindowStats {
   double mean = 0.0;  ///< sum x_i / n (each sample divided by n, then summed) [unit of x]
-  double min = 0.0, max = 0.0;
+  double min = 0.0;   ///< smallest sample [unit of x]
+  double max = 0.0;   ///< largest sample [unit of x]
   double range() const { return max - min; }
   double amplitude() const { return 0.5 * (max - min); }  ///< (max - min) / 2
 };
 
 /// Statistics of the n samples at x (n >= 1).
 WindowStats window_stats(const double* x, std::size_t n);
+/// The mean (sum x_i) / n of the n samples at x (summed first, then divided: the rounding of the
+/// rigid run's revolution means) [unit of x].
+double mean(const double* x, std::size_t n);
 
 /// One revolution of an aeroelastic run (blade 1).
 struct RevolutionStats {

@@ -240,9 +240,10 @@ TEST(Performance, CoefficientsMatchTheirDefinitions) {
 }
 
 TEST(Performance, OperationOrderIsTheToolsOne) {
-  // Bit-for-bit the expressions the tools' outputs were produced with (src/app: q_area =
-  // 0.5 rho A, CP = Omega Q / (q_area pow(U, 3)), CQ = Q / (q_area R U U), TSR = R Omega / U,
-  // U = R Omega / TSR): a change of grouping would change the last bits of the outputs.
+  // Bit-for-bit the expressions most of the tools' outputs were produced with before these
+  // functions existed (q_area = 0.5 rho A, CP = Omega Q / (q_area pow(U, 3)), CQ = Q / (q_area R
+  // U U), TSR = R Omega / U, U = R Omega / TSR): a change of grouping would change the last bits
+  // of the outputs (performance.hpp names the two call sites that used U U U).
   const double rho = 1.225, A = 3.7, R = 1.3, omega = 45.0;
   for (double U : {3.1, 7.3, 9.0, 12.7}) {
     for (double Q : {-3.3, 17.9, 123.4}) {

@@ -110,8 +110,17 @@ run_check
 expect_rc 1 "unresolved"
 expect_line "unresolved" '^src/aero/c.cpp:2: "nowhere/missing.hpp" resolves to no file'
 
+# (e) a library that belongs to another module: only io reads YAML, only the tools parse flags
+new_tree library
+put src/aero/c.cpp '#include "geometry/b.hpp"' '#include <yaml-cpp/yaml.h>'
+put src/io/config.hpp '#pragma once' '#include <yaml-cpp/yaml.h>'
+run_check
+expect_rc 1 "library"
+expect_line "library" '^src/aero/c.cpp:2: aero may not include <yaml-cpp/yaml.h> \(only io may use yaml-cpp/\)'
+if grep -q '^src/io/config.hpp' <<<"$out"; then fail "library: io's own yaml-cpp include reported"; fi
+
 if [ "$failures" -ne 0 ]; then
   echo "test_layering: $failures failure(s)"
   exit 1
 fi
-echo "test_layering: all checks passed (clean tree, violations, cycle, unresolved include)"
+echo "test_layering: all checks passed (clean tree, violations, cycle, unresolved include, library)"

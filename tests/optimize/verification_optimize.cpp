@@ -454,6 +454,56 @@ TEST(Binding, VariablesSetTheDesignParamsAndTheBladeIsBuiltFromThem) {
   const beam::BeamModel m = beam::build_beam_model(c.path, c.sections, c.beam);
   // same inputs, same arithmetic: the mass agrees to the last bit
   EXPECT_EQ(e.mass, c.blades * m.blade_mass);
+  // and best.yaml, written by setting the same keys in the config's YAML, is that design
+  const io::Case b = ds.best_case(e);
+  const beam::BeamModel mb = beam::build_beam_model(b.path, b.sections, b.beam);
+  EXPECT_EQ(e.mass, b.blades * mb.blade_mass);
+  EXPECT_EQ(b.rotor_speed_rpm, 70.0);
+}
+
+TEST(Binding, KeysTheConfigDoesNotGiveAreRefused) {
+  // radius_top_m is a field of the straight blade, but the config gives radius_m: best.yaml,
+  // written by setting radius_top_m, would be read back with radius_m overriding it.
+  const auto message = [](const std::string& opt) {
+    try {
+      (void)drivers::load_design_search(write_config("refused", blade_yaml(60.0, opt)));
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message("optimize:\n  variables: {geometry.radius_top_m: [2, 4]}\n")
+                .find("optimize.variables.geometry.radius_top_m"),
+            std::string::npos);
+  EXPECT_NE(message("optimize:\n  variables: {section.spar.wall_thickness_m: [0.002, 0.006]}\n")
+                .find("optimize.variables.section.spar.wall_thickness_m"),
+            std::string::npos);
+  // switches present in the config are choices
+  EXPECT_EQ(message("optimize:\n  choices: {structure.mesh_elements: [20, 40]}\n"), "");
+  EXPECT_NE(message("optimize:\n  choices: {structure.mesh_elements: [20, 1]}\n")
+                .find("optimize.choices.structure.mesh_elements"),
+            std::string::npos);
+  // a switch the config does not give is not a design key of this config
+  EXPECT_NE(message("optimize:\n  choices: {structure.tension: [auto, static]}\n")
+                .find("present in the config"),
+            std::string::npos);
+}
+
+TEST(Binding, ABugInsideTheSearchStopsIt) {
+  // NLopt's C++ wrapper turns an exception in the objective into a generic failure; the search
+  // must not take that for the end of a stage.
+  drivers::DesignSearch ds = drivers::load_design_search(
+      write_config("bug", blade_yaml(60.0,
+                                     "optimize:\n"
+                                     "  variables: {section.wall_thickness_m: [0.002, 0.007]}\n"
+                                     "  search: {global: none, local: cobyla, max_evals: 20}\n")));
+  optimize::Problem& p = ds.problem;
+  const auto set = p.variables[0].set;
+  p.variables[0].set = [set](optimize::Design& d, double v) {
+    if (v != 0.004) throw std::logic_error("bug away from the start");
+    set(d, v);
+  };
+  EXPECT_THROW((void)optimize::run_search(p, nullptr, nullptr), std::logic_error);
 }
 
 TEST(Binding, OnlyDocumentedFailuresMakeADesignInfeasible) {

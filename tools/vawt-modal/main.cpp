@@ -41,9 +41,7 @@ int main(int argc, char** argv) {
 
   return cli::guarded("vawt-modal", [&] {
     io::Case c = io::load_case(config);
-    if (!c.has_section) {
-      throw core::InputError(config + ": section", "", "the blade's section for the structure");
-    }
+    io::validate_structure(c);
     io::apply_overrides(c, o);
 
     const drivers::ModalStudy study = drivers::run_modal_study(c);

@@ -15,6 +15,8 @@
 #include "cli_main.hpp"
 #include "core/units.hpp"
 #include "drivers/optimize_study.hpp"
+#include "drivers/setup.hpp"
+#include "io/config.hpp"
 
 namespace {
 
@@ -25,32 +27,6 @@ extern "C" void on_sigint(int) {
 
 constexpr int kExitInfeasible = 4;
 
-/// "direct-l+cobyla", "isres", "cobyla", "none+bobyqa", ... -> (global, local).
-std::pair<std::string, std::string> parse_algorithm(const std::string& text) {
-  const std::vector<std::string> globals = {"direct-l", "isres", "crs2"};
-  const std::vector<std::string> locals = {"cobyla", "bobyqa"};
-  std::string g = "none", l = "none";
-  std::stringstream ss(text);
-  std::string item;
-  int parts = 0;
-  while (std::getline(ss, item, '+')) {
-    ++parts;
-    if (std::find(globals.begin(), globals.end(), item) != globals.end() && g == "none") {
-      g = item;
-    } else if (std::find(locals.begin(), locals.end(), item) != locals.end() && l == "none") {
-      l = item;
-    } else if (item != "none") {
-      throw vawt::core::InputError("--algorithm", text,
-                                   "GLOBAL+LOCAL, GLOBAL or LOCAL with GLOBAL one of direct-l, "
-                                   "isres, crs2 and LOCAL one of cobyla, bobyqa");
-    }
-  }
-  if (parts == 0 || (g == "none" && l == "none")) {
-    throw vawt::core::InputError("--algorithm", text, "at least one algorithm");
-  }
-  return {g, l};
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -58,15 +34,15 @@ int main(int argc, char** argv) {
   CLI::App app{
       "vawt-optimize: NLopt design searches that keep a Darrieus rotor's frequencies clear of its "
       "harmonics (light, strong, resonance-free blades)"};
-  std::string config, out_dir, algorithm, data_dir;
-  std::optional<int> max_evals, seed;
+  std::string config, out_dir, data_dir;
+  io::Overrides o;
   bool verify = false, plot = false, quiet = false;
   app.add_option("config", config, "case config with an optimize section (YAML)")->required();
   app.add_option("--out", out_dir, "output directory")->required();
-  app.add_option("--algorithm", algorithm,
+  app.add_option("--algorithm", o.algorithm,
                  "GLOBAL+LOCAL (direct-l, isres, crs2 + cobyla, bobyqa), or one of them");
-  app.add_option("--max-evals", max_evals, "evaluation budget");
-  app.add_option("--seed", seed, "seed of the stochastic global algorithms");
+  app.add_option("--max-evals", o.max_evals, "evaluation budget");
+  app.add_option("--seed", o.seed, "seed of the stochastic global algorithms");
   app.add_flag("--verify", verify, "run the aeroelastic transient on the best design");
   app.add_option("--data-dir", data_dir, "folder searched for airfoil tables");
   app.add_flag("--plot", plot, "the best design's Campbell diagram (gnuplot)");
@@ -76,22 +52,13 @@ int main(int argc, char** argv) {
   return cli::guarded("vawt-optimize", [&] {
     io::LoadOptions lo;
     lo.data_dir = data_dir;
-    drivers::DesignSearch ds = drivers::load_design_search(config, lo);
+    drivers::DesignSearch ds = drivers::load_design_search(config, lo, o);
     optimize::Problem& p = ds.problem;
-    if (!algorithm.empty()) std::tie(p.search.global, p.search.local) = parse_algorithm(algorithm);
-    if (max_evals) {
-      if (*max_evals < 1)
-        throw core::InputError("--max-evals", std::to_string(*max_evals), "at least 1");
-      p.search.max_evals = *max_evals;
-    }
-    if (seed) {
-      if (*seed < 0) throw core::InputError("--seed", std::to_string(*seed), "0 or more");
-      p.search.seed = static_cast<unsigned>(*seed);
-    }
     if (verify) {
       if (!ds.config.base.aero.present) {
         throw core::InputError("--verify", config, "a config with an aero section");
       }
+      (void)drivers::aero_params(ds.config.base);  // its airfoil table, before the search
     }
     io::Staging out(out_dir);
     io::Staging modal_out(out_dir + "/best-modal");

@@ -91,10 +91,6 @@ int main(int argc, char** argv) {
   cli::parse(app, argc, argv, "vawt-transient");
 
   return cli::guarded("vawt-transient", [&] {
-    if (o.substeps && rigid) {
-      throw core::InputError("--substeps", std::to_string(*o.substeps),
-                             "no --substeps with --rigid (there is no structure)");
-    }
     if (!sweep.empty()) o.tsr_sweep = io::parse_list(sweep, "--tsr-sweep");
     if (!wind_sweep.empty()) o.wind_sweep_mps = io::parse_list(wind_sweep, "--wind-speed-sweep");
     if (!wind_sweep_mph.empty()) {
@@ -103,6 +99,7 @@ int main(int argc, char** argv) {
     io::LoadOptions lo;
     lo.data_dir = data_dir;
     io::Case c = io::load_case(config, lo);
+    o.rigid = rigid;
     io::apply_overrides(c, o);
     if (!rigid) return run_elastic(c, !quiet, out_dir, plot, quiet);
     drivers::RigidSettings s = drivers::rigid_settings(c);
