@@ -1,6 +1,6 @@
 # Benchmarks: built with -DVAWT_BUILD_BENCHMARKS=ON (preset "bench"), run by scripts/bench-*.
 add_executable(bench_modal bench_modal.cpp)
-target_link_libraries(bench_modal PRIVATE vawt::io vawt::warnings)
+target_link_libraries(bench_modal PRIVATE vawt::io vawt::modal vawt::warnings)
 target_compile_definitions(bench_modal PRIVATE VAWT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(bench_wake bench_wake.cpp)

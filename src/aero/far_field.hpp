@@ -13,11 +13,11 @@
 /// velocities [m/s].
 ///
 /// Contract for an implementation: build() may keep a copy or a structure derived from the
-/// filaments (the model reuses its FilamentSet); add_velocities() is const and called from one
-/// thread, using up to `threads` OpenMP threads itself; it adds into u (never overwrites) and
-/// returns the filament-point interactions it evaluated (for an approximate sum, the pair
-/// interactions plus the expansions' evaluations: a work count for the benchmarks). An
-/// approximation must say its error bound in its header; the model's results are then not
+/// filaments; take() (what the model calls) may instead take the set's storage; add_velocities() is
+/// const and called from one thread, using up to `threads` OpenMP threads itself; it adds into u
+/// (never overwrites) and returns the filament-point interactions it evaluated (for an approximate
+/// sum, the pair interactions plus the expansions' evaluations: a work count for the benchmarks).
+/// An approximation must say its error bound in its header; the model's results are then not
 /// bit-identical to DirectSum's.
 ///
 /// DirectSum is the exact sum, each target's sum taken in filament order whatever the thread
@@ -31,6 +31,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <memory>
+#include <utility>
 
 #include "aero/biot_savart.hpp"
 
@@ -41,6 +42,9 @@ class FarField {
   virtual ~FarField() = default;
   /// Takes this step's far-wake filaments (replacing the previous step's).
   virtual void build(const FilamentSet& filaments) = 0;
+  /// The same, allowed to take the set's storage (the model's own set, refilled every step: no
+  /// copy). The set is left valid but unspecified. Default: build(filaments).
+  virtual void take(FilamentSet&& filaments) { build(filaments); }
   /// Adds the induced velocity at n targets (x, y, z arrays [m]) into u (3 x n [m/s], a column
   /// per target) with `threads` OpenMP threads (0: default); returns the interactions evaluated.
   virtual double add_velocities(const double* x, const double* y, const double* z, std::size_t n,
@@ -60,6 +64,8 @@ class FarField {
 class DirectSum final : public FarField {
  public:
   void build(const FilamentSet& filaments) override { filaments_ = filaments; }
+  /// Swaps the storage: no copy, and the caller keeps the previous step's buffers to refill.
+  void take(FilamentSet&& filaments) override { std::swap(filaments_, filaments); }
   double add_velocities(const double* x, const double* y, const double* z, std::size_t n,
                         Eigen::Matrix3Xd& u, int threads) const override {
     return filaments_.add_velocities(x, y, z, n, u, threads);

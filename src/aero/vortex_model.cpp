@@ -188,7 +188,7 @@ void VortexModel::build_far() {
       }
     }
   }
-  far_->build(far_filaments_);
+  far_->take(std::move(far_filaments_));
 }
 
 void VortexModel::build_near() {
