@@ -19,30 +19,33 @@ namespace {
 constexpr double kAlphaLamb = 1.25643;
 }
 
+void validate(const AeroParams& params, const OperatingPoint& op) {
+  auto require = [](bool ok, const char* key, double v, const char* expected) {
+    if (!ok) throw InputError(key, format_number(v), expected);
+  };
+  if (!params.path) throw InputError("geometry", "", "a blade path");
+  if (!params.airfoil) throw InputError("aero.airfoil", "", "an airfoil table");
+  require(params.blades >= 1, "rotor.blades", params.blades, "at least 1 blade");
+  require(params.elements >= 1, "aero.elements", params.elements, "at least 1 element per blade");
+  require(params.chord > 0.0, "aero.chord_m", params.chord, "a positive chord in metres");
+  require(op.dt > 0.0 && std::isfinite(op.dt), "time step", op.dt,
+          "a positive time step (steps per revolution >= 1, or time_step_s > 0)");
+  require(op.wind.reference_speed() > 0.0, "wind speed", op.wind.reference_speed(),
+          "a positive wind speed in m/s");
+  require(op.omega >= 0.0, "rotor speed", op.omega, "a non-negative rotor speed");
+  require(params.air_density > 0.0, "aero.air_density_kg_m3", params.air_density, "> 0");
+  require(params.kinematic_viscosity > 0.0, "aero.kinematic_viscosity_m2_s",
+          params.kinematic_viscosity, "> 0");
+  if (params.fixed_reynolds) {
+    require(params.reynolds > 0.0, "aero.reynolds", params.reynolds, "a positive Reynolds number");
+  }
+}
+
 VortexModel::VortexModel(AeroParams params, OperatingPoint op, std::unique_ptr<FarField> far)
     : params_(std::move(params)),
       op_(op),
       far_(far ? std::move(far) : std::make_unique<DirectSum>()) {
-  auto require = [](bool ok, const char* key, double v, const char* expected) {
-    if (!ok) throw InputError(key, format_number(v), expected);
-  };
-  if (!params_.path) throw InputError("geometry", "", "a blade path");
-  if (!params_.airfoil) throw InputError("aero.airfoil", "", "an airfoil table");
-  require(params_.blades >= 1, "rotor.blades", params_.blades, "at least 1 blade");
-  require(params_.elements >= 1, "aero.elements", params_.elements, "at least 1 element per blade");
-  require(params_.chord > 0.0, "aero.chord_m", params_.chord, "a positive chord in metres");
-  require(op_.dt > 0.0 && std::isfinite(op_.dt), "time step", op_.dt,
-          "a positive time step (steps per revolution >= 1, or time_step_s > 0)");
-  require(op_.wind.reference_speed() > 0.0, "wind speed", op_.wind.reference_speed(),
-          "a positive wind speed in m/s");
-  require(op_.omega >= 0.0, "rotor speed", op_.omega, "a non-negative rotor speed");
-  require(params_.air_density > 0.0, "aero.air_density_kg_m3", params_.air_density, "> 0");
-  require(params_.kinematic_viscosity > 0.0, "aero.kinematic_viscosity_m2_s",
-          params_.kinematic_viscosity, "> 0");
-  if (params_.fixed_reynolds) {
-    require(params_.reynolds > 0.0, "aero.reynolds", params_.reynolds,
-            "a positive Reynolds number");
-  }
+  validate(params_, op_);
   if (params_.core_radius <= 0.0) params_.core_radius = 0.05 * params_.chord;
   const double L = params_.path->length();
   for (int k = 0; k <= params_.elements; ++k)

@@ -53,6 +53,13 @@
 
 namespace vawt::aero {
 
+/// The model's own invariants on its Params and operating point (a blade path and an airfoil
+/// table, at least one blade and element, positive chord, time step, wind speed, density,
+/// viscosity, Reynolds number in fixed mode; a non-negative rotor speed): core::InputError
+/// naming the key otherwise. The constructor checks them; a driver may check before it builds
+/// anything expensive.
+void validate(const AeroParams& params, const OperatingPoint& op);
+
 class VortexModel {
  public:
   /// Validates the parameters (core::InputError naming the key) and sets up the blades. `far`:

@@ -28,6 +28,9 @@ RigidSettings rigid_settings(const io::Case& c) {
   s.steps_per_rev = io::rotor_speed(c) > 0.0 ? c.transient.steps_per_rev : 0;
   s.stations = c.transient.stations;
   s.snapshots_deg = c.transient.snapshots_deg;
+  // the wake model's own invariants at every operating point, before anything is built
+  for (double u : c.wind_speeds)
+    aero::validate(s.params, io::operating_point(c, u));
   return s;
 }
 

@@ -33,7 +33,8 @@ struct RigidSettings {
   bool progress = true;               ///< progress bar on stderr
 };
 
-/// Settings from a validated case (io::validate_transient): reads the airfoil table.
+/// Settings from a case: io::validate_transient, the airfoil table read, and the wake model's
+/// invariants (aero::validate) checked at every operating point of the case.
 RigidSettings rigid_settings(const io::Case& c);
 
 struct StepRecord {

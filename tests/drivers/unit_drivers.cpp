@@ -138,3 +138,18 @@ TEST(RigidRun, RecordedCoefficientsFollowFromTheTorque) {
   // CQ = Q / (rho A R U^2 / 2) and CP = TSR CQ
   EXPECT_REL_NEAR(run.cp, run.tsr * run.cq, 1e-12, "CP = TSR CQ");
 }
+
+TEST(Setup, WakeModelInvariantsAreCheckedBeforeAnythingIsBuilt) {
+  io::Case c = sandia();
+  const aero::AeroParams p = drivers::rigid_settings(c).params;
+  const core::OperatingPoint op = io::operating_point(c, 10.0);
+  EXPECT_NO_THROW(aero::validate(p, op));
+  aero::AeroParams bad = p;
+  bad.air_density = 0.0;
+  EXPECT_NE(input_error([&] { aero::validate(bad, op); }).find("aero.air_density_kg_m3"),
+            std::string::npos);
+  // the same check is what the settings of a run with such an operating point give
+  c.wind_speeds = {10.0, -1.0};
+  EXPECT_NE(input_error([&] { (void)drivers::rigid_settings(c); }).find("wind speed"),
+            std::string::npos);
+}
