@@ -22,8 +22,7 @@ using core::InputError;
 RigidSettings rigid_settings(const io::Case& c) {
   io::validate_transient(c, false);
   RigidSettings s;
-  s.params = aero_params(c);
-  s.airfoil_file = io::resolve_airfoil(c);
+  s.params = aero_params(c, &s.airfoil_file);
   s.steps = io::step_count(c);
   s.steps_per_rev = io::rotor_speed(c) > 0.0 ? c.transient.steps_per_rev : 0;
   s.stations = c.transient.stations;

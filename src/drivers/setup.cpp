@@ -12,9 +12,10 @@ beam::BeamModel blade_model(const io::Case& c) {
   return beam::build_beam_model(c.path, c.sections, c.beam);
 }
 
-aero::AeroParams aero_params(const io::Case& c) {
+aero::AeroParams aero_params(const io::Case& c, std::string* airfoil_file) {
   aero::AeroParams p = c.aero.params;
   const std::string file = io::resolve_airfoil(c);
+  if (airfoil_file) *airfoil_file = file;
   try {
     auto table = std::make_shared<aero::AirfoilTable>(aero::load_airfoil(file));
     if (c.aero.airfoil_reynolds > 0.0) table->override_reynolds(c.aero.airfoil_reynolds);

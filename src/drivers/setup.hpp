@@ -21,8 +21,9 @@ namespace vawt::drivers {
 beam::BeamModel blade_model(const io::Case& c);
 
 /// The case's aerodynamic Params with the airfoil table read (io::resolve_airfoil; a table error
-/// is a core::InputError naming the config and the file).
-aero::AeroParams aero_params(const io::Case& c);
+/// is a core::InputError naming the config and the file). `airfoil_file` (may be null) receives
+/// the file read.
+aero::AeroParams aero_params(const io::Case& c, std::string* airfoil_file = nullptr);
 
 /// The mode-th natural frequency omega_mode [rad/s] of the rotating blade at rotor speed omega
 /// [rad/s], with the given Coriolis and stiffness switches: where the stiffness-proportional

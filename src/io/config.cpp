@@ -509,6 +509,13 @@ TransientConfig read_transient(const std::optional<Node>& t) {
   return out;
 }
 
+/// A TSR needs a rotating rotor: InputError naming `what` (the flag or key that gave the TSR).
+void require_rotating(const Case& c, const std::string& what) {
+  if (!(rotor_speed(c) > 0.0)) {
+    throw InputError(what, "", "a rotating rotor (rotor.rotor_speed_rpm > 0) for a TSR");
+  }
+}
+
 /// U = R_max Omega / tsr [m/s].
 double wind_for_tsr(const Case& c, double tsr) {
   return core::wind_speed_for_tsr(c.path->max_radius(), rotor_speed(c), tsr);
@@ -721,13 +728,8 @@ void apply_overrides(Case& c, const Overrides& o) {
         "--wind-speed-sweep-mph",
         std::to_string(given) + " given", "at most one of them");
   }
-  auto check_rotating = [&](const char* flag) {
-    if (!(rotor_speed(c) > 0.0)) {
-      throw InputError(flag, "", "a rotating rotor (rotor.rotor_speed_rpm > 0) for a TSR");
-    }
-  };
   if (!o.tsr_sweep.empty()) {
-    check_rotating("--tsr-sweep");
+    require_rotating(c, "--tsr-sweep");
     c.wind_speeds.clear();
     for (double t : o.tsr_sweep)
       c.wind_speeds.push_back(wind_for_tsr(c, t));
@@ -738,7 +740,7 @@ void apply_overrides(Case& c, const Overrides& o) {
     for (double u : o.wind_sweep_mph)
       c.wind_speeds.push_back(core::mph_to_mps(u));
   } else if (o.tsr) {
-    check_rotating("--tsr");
+    require_rotating(c, "--tsr");
     if (!(*o.tsr > 0.0)) throw InputError("--tsr", format_number(*o.tsr), "a positive TSR");
     c.wind_speeds = {wind_for_tsr(c, *o.tsr)};
   } else if (o.wind_speed_mps || o.wind_speed_mph) {
@@ -771,9 +773,7 @@ void validate_transient(const Case& c, bool elastic) {
   }
   const double omega = rotor_speed(c);
   if (c.wind_speeds.empty()) {
-    if (c.wind.tsr > 0.0 && !(omega > 0.0)) {
-      throw InputError("wind.tsr", "", "a rotating rotor (rotor.rotor_speed_rpm > 0) for a TSR");
-    }
+    if (c.wind.tsr > 0.0) require_rotating(c, "wind.tsr");
     throw InputError(c.config_path + ": wind", "",
                      "a wind section (wind_speed_mps or tsr), or --tsr / --wind-speed");
   }

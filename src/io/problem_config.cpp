@@ -216,19 +216,6 @@ optimize::Choice bind_choice(const std::string& key, const std::vector<std::stri
     ch.set = [mats](Design& d, std::size_t i) { d.sections.front().shell.material = mats[i]; };
     return ch;
   }
-  if (key == "rotor.blades") {
-    std::vector<int> n;
-    for (const std::string& v : values) {
-      char* end = nullptr;
-      const long b = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end != '\0' || b < 1 || b > 100) {
-        throw InputError(where, v, "a number of blades (an integer >= 1)");
-      }
-      n.push_back(static_cast<int>(b));
-    }
-    ch.set = [n](Design& d, std::size_t i) { d.blades = n[i]; };
-    return ch;
-  }
   // switches and counts: each value parsed now, applied by index
   auto text_choice = [&](const std::vector<std::string>& allowed, auto apply) {
     for (const std::string& v : values) {
@@ -256,6 +243,7 @@ optimize::Choice bind_choice(const std::string& key, const std::vector<std::stri
     return ch;
   };
   const std::vector<std::string> booleans = {"true", "false"};
+  if (key == "rotor.blades") return int_choice(1, [](Design& d, int n) { d.blades = n; });
   if (key == "structure.tension") {
     return text_choice({"auto", "closed_form", "static"}, [](Design& d, const std::string& v) {
       d.beam.tension = v == "closed_form" ? beam::TensionModel::kClosedForm

@@ -283,11 +283,7 @@ Evaluation Problem::evaluate(const std::vector<double>& x, int combination) cons
       e.ok = e.ok && std::isfinite(gi);
     if (!e.ok) e.error = "non-finite objective or constraint";
     e.feasible = e.ok && std::all_of(e.g.begin(), e.g.end(), [](double gi) { return gi <= 1e-9; });
-  } catch (const core::InputError& ex) {  // the design cannot be built
-    e.ok = false;
-    e.feasible = false;
-    e.error = ex.what();
-  } catch (const core::NumericalError& ex) {  // or not solved
+  } catch (const core::Error& ex) {  // InputError: not buildable; NumericalError: not solved
     e.ok = false;
     e.feasible = false;
     e.error = ex.what();

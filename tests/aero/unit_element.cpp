@@ -11,6 +11,7 @@
 #include "aero/circulation.hpp"
 #include "aero/element.hpp"
 #include "aero/performance.hpp"
+#include "aero_cases.hpp"
 #include "core/frames.hpp"
 #include "core/units.hpp"
 #include "test_util.hpp"
@@ -134,15 +135,7 @@ TEST(Element, BoundCirculationIsHalfClChordSpeed) {
 TEST(Element, CirculationGradientMatchesAFiniteDifference) {
   // dGamma/du by the formula against a central difference of Gamma(u_ind) through the table
   // (a linear lift table: CL = 2 pi alpha, so CL' is exact).
-  aero::AirfoilTable::Block blk;
-  blk.reynolds = 1e6;
-  for (int d = -180; d <= 180; ++d) {
-    blk.alpha.push_back(core::deg_to_rad(d));
-    blk.cl.push_back(2 * core::pi * core::deg_to_rad(d));
-    blk.cd.push_back(0.0);
-    blk.cm.push_back(0.0);
-  }
-  const aero::AirfoilTable table("linear 2 pi", {blk});
+  const aero::AirfoilTable table = test::linear_lift_table();
   const VerticalElement el{core::deg_to_rad(75.0), 2.0, 3.0, 1.0};
   const aero::OperatingPoint op{10.0, 8.0, 0.01};
   aero::AeroParams p = element_params();

@@ -53,15 +53,7 @@ TEST(Wake, TranslatingWingMatchesPrandtlsLiftingLine) {
   p.elements = 24;
   p.chord = chord;
   p.pitch = alpha;  // at rest in the wind, the pitch is the geometric angle of attack
-  aero::AirfoilTable::Block blk;
-  blk.reynolds = 1e6;
-  for (int d = -180; d <= 180; ++d) {
-    blk.alpha.push_back(core::deg_to_rad(d));
-    blk.cl.push_back(2 * core::pi * core::deg_to_rad(d));
-    blk.cd.push_back(0.0);
-    blk.cm.push_back(0.0);
-  }
-  p.airfoil = std::make_shared<aero::AirfoilTable>("linear 2 pi", std::vector{blk});
+  p.airfoil = std::make_shared<aero::AirfoilTable>(test::linear_lift_table());
   p.fixed_reynolds = true;
   p.reynolds = 1e6;
   aero::VortexModel m(p, {0.0, U, 0.5 * chord / U});

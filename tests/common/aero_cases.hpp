@@ -31,6 +31,21 @@ inline aero::AeroParams vdart3(bool fixed_reynolds) {
   return p;
 }
 
+/// A thin-airfoil table: CL = 2 pi alpha, no drag, no moment, every degree from -180 to 180, one
+/// Reynolds number (1e6): its lift slope is exact, so lifting-line and gradient checks have a
+/// closed form.
+inline aero::AirfoilTable linear_lift_table() {
+  aero::AirfoilTable::Block blk;
+  blk.reynolds = 1e6;
+  for (int d = -180; d <= 180; ++d) {
+    blk.alpha.push_back(core::deg_to_rad(d));
+    blk.cl.push_back(2 * core::pi * core::deg_to_rad(d));
+    blk.cd.push_back(0.0);
+    blk.cm.push_back(0.0);
+  }
+  return aero::AirfoilTable("linear 2 pi", {blk});
+}
+
 inline aero::OperatingPoint vdart3_op(int steps_per_rev) {
   return {45.0, 9.0, core::two_pi / (45.0 * steps_per_rev)};
 }

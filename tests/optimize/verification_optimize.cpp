@@ -446,7 +446,6 @@ TEST(Binding, VariablesSetTheDesignParamsAndTheBladeIsBuiltFromThem) {
            {"wall_thickness_m: 0.004", "wall_thickness_m: 0.005"},
            {"radius_m: 3.0", "radius_m: 2.5"},
            {"lambda: 0.999999999", "lambda: 0.9"},
-           {"blades: 3", "blades: 3"},
            {"aluminium-6063-t6", "steel"}}) {
     y.replace(y.find(from), from.size(), to);
   }

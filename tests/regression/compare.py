@@ -5,6 +5,7 @@
 --mode tolerance: the same tokens, numbers within a relative 1e-9 (absolute 1e-12).
 Paths of the checkout and of the data folder are replaced by placeholders first, so that a clone
 in another folder compares equal. Exit status 0 when every file matches, 1 otherwise.
+--normalize DIR rewrites the files of DIR with the placeholders (a new reference) instead.
 """
 import argparse
 import json
@@ -101,10 +102,21 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--mode", choices=["exact", "tolerance"], default="tolerance")
     ap.add_argument("--sub", action="append", default=[], help="OLD=NEW replaced before comparing")
-    ap.add_argument("reference")
-    ap.add_argument("output")
+    ap.add_argument("--normalize", metavar="DIR", help="rewrite DIR's files with placeholders")
+    ap.add_argument("reference", nargs="?")
+    ap.add_argument("output", nargs="?")
     a = ap.parse_args()
     subs = [tuple(s.split("=", 1)) for s in a.sub]
+    if a.normalize:
+        for f in files(a.normalize):
+            path = os.path.join(a.normalize, f)
+            text = open(path, encoding="utf-8").read()
+            new = normalize(text, subs)
+            if new != text:
+                open(path, "w", encoding="utf-8").write(new)
+        return 0
+    if not (a.reference and a.output):
+        ap.error("a reference and an output tree (or --normalize DIR)")
     exact = a.mode == "exact"
     ref, out = files(a.reference), files(a.output)
     problems = []
