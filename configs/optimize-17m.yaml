@@ -1,6 +1,6 @@
 # Design search on the DOE-Sandia 17-m rotor (vawt-optimize): the lightest thin-walled
 # 6063-T6 blade whose first 4 tracked modes stay 5 % clear of every harmonic 1P..6P over the
-# 45-55 rpm operating band, keep a first frequency up to a 70 rpm overspeed, and carry the
+# 48-52 rpm operating band, keep a first frequency up to a 70 rpm overspeed, and carry the
 # root centrifugal stress with a safety factor of 2 on yield. Four variables: chord, thickness
 # ratio (NACA 00tt), skin and spar wall thicknesses. The mesh is coarse (64 elements) for
 # the search; the first four frequencies of the best design agree with 368 elements to 1e-5.
@@ -51,7 +51,7 @@ optimize:
     modes: 4
     harmonics: 6
     margin_percent: 5
-    band_rpm: [45, 55]
+    band_rpm: [48, 52]
     band_step_rpm: 1
     overspeed_rpm: 70
     safety_factor: 2

@@ -83,19 +83,22 @@ std::vector<double> make_mesh(const geometry::BladePath& path, int n) {
   return s;
 }
 
-/// Z_FF of SPEC §2.2 (compliance, negative definite).
+/// Z_FF of SPEC §2.2 (compliance, negative definite). SPEC writes it with EIyy about the shear
+/// centre (the reference axis), EIyy = EIyy_c + EA e^2, where the section carries EIyy_c about
+/// the neutral centre (section/properties.hpp). Then a0 = EIyy/EIyy_c, a0/EIyy = 1/EIyy_c and
+/// a0/EA = 1/EA + e^2/EIyy_c: with no axial force the edgewise stiffness is the centroidal one.
 Mat6 z_ff(const section::SectionProperties& p) {
   const double e = p.semichord() * p.x_n;
-  const double a0 = 1.0 / (1.0 - e * e * p.EA / p.EI_edge);
+  const double inv_ei_c = 1.0 / p.EI_edge;  // a0 / EIyy
   Mat6 Z = Mat6::Zero();
   Z(kQ1, kQ1) = -1.0 / p.GA_flat;
-  Z(kM1, kM1) = -a0 / p.EI_edge;
+  Z(kM1, kM1) = -inv_ei_c;
   Z(kQ2, kQ2) = -1.0 / p.GA_edge;
   Z(kM2, kM2) = -1.0 / p.EI_flat;
-  Z(kTau, kTau) = -a0 / p.EA;
+  Z(kTau, kTau) = -(1.0 / p.EA + e * e * inv_ei_c);  // -a0 / EA
   Z(kM3, kM3) = -1.0 / p.GJ;
-  Z(kM1, kTau) = e * a0 / p.EI_edge;
-  Z(kTau, kM1) = e * a0 / p.EI_edge;
+  Z(kM1, kTau) = e * inv_ei_c;
+  Z(kTau, kM1) = e * inv_ei_c;
   return Z;
 }
 
@@ -396,7 +399,10 @@ Eigen::MatrixXd condensed_stiffness_dense(const BeamModel& model, const SparseMa
 
 double axial_strain(const section::SectionProperties& p, double tau, double M1, double M2, double x,
                     double y) {
-  return tau / p.EA - M1 * x / p.EI_edge + M2 * y / p.EI_flat;
+  const double e = p.semichord() * p.x_n;
+  const double k1 = (M1 - e * tau) / p.EI_edge;  // edgewise curvature chi1' + kappa alpha
+  const double k2 = M2 / p.EI_flat;              // flatwise curvature chi2'
+  return tau / p.EA + (x - e) * k1 - y * k2;
 }
 
 double axial_stress(const section::SectionProperties& p, double tau, double M1, double M2, double x,

@@ -101,7 +101,13 @@ StaticSolution solve_static(const BeamModel& model, double omega, const Stiffnes
 Eigen::MatrixXd condensed_stiffness_dense(const BeamModel& model, const SparseMatrix& Kd);
 
 /// Axial strain at a section point (y e1 + x e2, x along the chord from the elastic axis) from the
-/// generalized forces (thesis eq. 4.13): eps = tau/EA - M1 x / EI_edge + M2 y / EI_flat [-].
+/// generalized forces, the constitutive law of SPEC §2.2 inverted [-]:
+///     eps = tau/EA + (x - e) (M1 - e tau)/EIyy_c - y M2/EIxx,   e = b x_n,
+/// EIyy_c about the neutral centre (the section's EI_edge). The signs are those of the model's
+/// right-handed rotations (a rotation chi1 about e1 moves the point x e2 by +x chi1 along e3,
+/// chi2 about e2 moves y e1 by -y chi2), checked against the strain of the displacement field in
+/// tests/beam/verification_sections.cpp. Thesis eq. 4.13 (e = 0) prints both bending terms with
+/// the opposite sign; it changes the sign of the bending part, not its size or the amplitudes.
 double axial_strain(const section::SectionProperties& p, double tau, double M1, double M2, double x,
                     double y);
 /// The same as a stress, sigma = E eps [Pa] (E the section's youngs_modulus).

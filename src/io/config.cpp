@@ -19,7 +19,9 @@ using core::InputError;
 nlohmann::json to_json(const section::SectionProperties& p) {
   return {{"EA_n", p.EA},
           {"EI_flatwise_nm2", p.EI_flat},
-          {"EI_edgewise_nm2", p.EI_edge},
+          // about the shear centre, as a config gives it by default; and the centroidal value
+          {"EI_edgewise_nm2", p.EI_edge + p.EA * std::pow(p.semichord() * p.x_n, 2)},
+          {"EI_edgewise_neutral_centre_nm2", p.EI_edge},
           {"GJ_nm2", p.GJ},
           {"GA_flatwise_n", p.GA_flat},
           {"GA_edgewise_n", p.GA_edge},
@@ -206,7 +208,7 @@ section::DirectSpec read_direct(const Node& s) {
 
 section::SectionSpec read_section_spec(const Node& s) {
   const std::string type = s.choice_or("type", "", {"naca_shell", "direct"});
-  std::vector<std::string> keys{"type", "overrides", "s_over_length"};
+  std::vector<std::string> keys{"type", "overrides", "s_over_length", "stiffness_axis"};
   if (type == "naca_shell") {
     keys.insert(keys.end(),
                 {"chord_m", "thickness_ratio", "wall_thickness_m", "spar", "webs", "material",
@@ -218,6 +220,10 @@ section::SectionSpec read_section_spec(const Node& s) {
   s.expect_keys(keys);
   section::SectionSpec out;
   out.where = s.path();
+  out.edgewise_axis = s.choice_or("stiffness_axis", "shear_centre",
+                                  {"shear_centre", "neutral_centre"}) == "neutral_centre"
+                          ? section::StiffnessAxis::kNeutralCentre
+                          : section::StiffnessAxis::kShearCentre;
   if (type == "naca_shell") {
     out.kind = section::SectionSpec::Kind::kNacaShell;
     section::NacaShellSpec& spec = out.shell;

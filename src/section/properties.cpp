@@ -38,12 +38,6 @@ void validate(const SectionProperties& p, const std::string& where) {
     throw InputError(where + ".mass_offset_xalpha", format_number(p.x_alpha),
                      "an offset inside the section, |x_alpha| < 2 semichords");
   }
-  // a0 = 1/(1 - e^2 EA/EIyy) must stay positive (SPEC §2.2): the neutral offset must be small.
-  const double e = p.semichord() * p.x_n;
-  if (!(e * e * p.EA < p.EI_edge)) {
-    throw InputError(where + ".neutral_offset_xn", format_number(p.x_n),
-                     "a neutral-axis offset with (b x_n)^2 EA < EI_edgewise");
-  }
 }
 
 SectionTable::SectionTable(std::vector<Station> stations) : stations_(std::move(stations)) {

@@ -3,8 +3,22 @@
 /// Beam cross-section constants of the mixed curved-beam model (SPEC.md §2.2, §2.4) and their
 /// variation along the span.
 ///
+/// Reference points (SPEC §2.2; the beam's reference axis is the shear centre, the elastic axis):
+///   EA                   at the neutral (tension) centre, the modulus-weighted centroid;
+///   EI_edge              about the neutral centre (centroidal, EIyy_c): the beam forms the value
+///                        about the shear centre, EIyy = EIyy_c + EA e^2 with e = b x_n, itself;
+///   EI_flat              about the chord line (the e2 axis, which holds both centres);
+///   GJ, GA_flat, GA_edge about the shear centre (GJ and GA of a closed thin wall do not depend on
+///                        the axis);
+///   mass, x_alpha        the mass centre's offset from the shear centre along e2;
+///   r_alpha, lambda      the polar radius of gyration about the mass centre and the share of that
+///                        polar inertia about the e1 axis through the mass centre;
+///   x_n                  the neutral centre's offset from the shear centre along e2;
+///   d0, x_te             from the shear centre along e2.
 /// Offsets follow the thesis (Fig. 2.4): along e2, positive toward the leading edge, from the shear
-/// centre (the elastic axis), in semichords b = chord/2 where the thesis uses semichords.
+/// centre, in semichords b = chord/2 where the thesis uses semichords (x_alpha, x_n, r_alpha). A
+/// section given with its edgewise stiffness about the shear centre (the default of a `direct`
+/// section, section/spec.hpp) is converted on building: EIyy_c = EIyy - EA e^2.
 ///
 /// Usage:
 ///   vawt::section::SectionTable table({{0.0, props}, {1.0, props}});
@@ -17,7 +31,8 @@ namespace vawt::section {
 struct SectionProperties {
   double EA = 0.0;       ///< axial stiffness [N]
   double EI_flat = 0.0;  ///< flatwise bending stiffness EIxx, about the chord line e2 [N m^2]
-  double EI_edge = 0.0;  ///< edgewise bending stiffness EIyy, about e1 [N m^2]
+  double EI_edge = 0.0;  ///< edgewise bending stiffness EIyy_c, about e1 through the neutral
+                         ///< centre [N m^2]
   double GJ = 0.0;       ///< torsional stiffness G I_alpha [N m^2]
   double GA_flat = 0.0;  ///< shear stiffness for Q1 (shear along e1) [N]
   double GA_edge = 0.0;  ///< shear stiffness for Q2 (shear along e2) [N]

@@ -1,5 +1,7 @@
 #include "section/spec.hpp"
 
+#include "core/error.hpp"
+
 namespace vawt::section {
 
 bool PropertyOverrides::any() const {
@@ -40,6 +42,19 @@ BuiltSection build_section(const SectionSpec& spec) {
   }
   out.computed = out.props;
   apply(spec.overrides, out.props);
+  const bool given = spec.kind == SectionSpec::Kind::kDirect || spec.overrides.EI_edge.has_value();
+  if (given && spec.edgewise_axis == StiffnessAxis::kShearCentre) {
+    SectionProperties& p = out.props;
+    const double e = p.semichord() * p.x_n;
+    const double parallel_axis = p.EA * e * e;
+    if (!(p.EI_edge > parallel_axis)) {
+      throw core::InputError(spec.where + ".EI_edgewise_nm2", core::format_number(p.EI_edge),
+                             "an edgewise stiffness about the shear centre above EA (b x_n)^2 = " +
+                                 core::format_number(parallel_axis) +
+                                 " N m^2 (or say stiffness_axis: neutral_centre)");
+    }
+    p.EI_edge -= parallel_axis;
+  }
   validate(out.props, spec.where);
   return out;
 }

@@ -7,7 +7,9 @@
 /// Building one station: the NACA shell's constants (section/thin_walled.hpp) or the direct ones
 /// (radius of gyration over the semichord, trailing edge at d0 - 3/4 chord unless given), then
 /// the overrides in a fixed order (EA, EI_flat, EI_edge, GJ, GA (both), GA_flat, GA_edge, mass,
-/// x_alpha, x_n, radius of gyration, lambda, d0, x_te, E, chord), then validate().
+/// x_alpha, x_n, radius of gyration, lambda, d0, x_te, E, chord), then an edgewise stiffness given
+/// about the shear centre (a direct section's or an override's, by `edgewise_axis`) moved to the
+/// neutral centre with the final EA and x_n (EIyy_c = EIyy - EA (b x_n)^2), then validate().
 ///
 /// Usage:
 ///   vawt::section::SectionSpec s;  s.kind = vawt::section::SectionSpec::Kind::kNacaShell;
@@ -46,9 +48,18 @@ struct DirectSpec {
   std::optional<double> x_te;       ///< trailing edge along e2 from the elastic axis [m]
 };
 
+/// The axis a given edgewise stiffness EI_edgewise_nm2 is about (config `stiffness_axis`).
+enum class StiffnessAxis {
+  kShearCentre,    ///< the beam's reference axis (SPEC §2.2; default)
+  kNeutralCentre,  ///< the neutral (tension) centre: the centroidal value
+};
+
 struct SectionSpec {
   enum class Kind { kNacaShell, kDirect };
   Kind kind = Kind::kNacaShell;
+  /// Axis of an EI_edge given directly (kDirect) or as an override; a shell's computed value is
+  /// centroidal by construction.
+  StiffnessAxis edgewise_axis = StiffnessAxis::kShearCentre;
   NacaShellSpec shell;  ///< kNacaShell
   DirectSpec direct;    ///< kDirect
   PropertyOverrides overrides;

@@ -1,3 +1,4 @@
 vawt_test(beam unit SOURCES unit_beam.cpp DEPS vawt::beam)
 vawt_test(beam verification SOURCES verification_static.cpp verification_newmark.cpp
-          DEPS vawt::beam vawt::modal)
+          verification_sections.cpp
+          DEPS vawt::beam vawt::modal vawt::section)

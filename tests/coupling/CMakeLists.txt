@@ -1,3 +1,3 @@
 vawt_test(coupling verification SOURCES verification_coupling.cpp DEPS vawt::coupling vawt::drivers)
-vawt_test(coupling regression SOURCES regression_thesis.cpp DEPS vawt::drivers LABELS slow
+vawt_test(coupling regression SOURCES regression_thesis.cpp DEPS vawt::drivers vawt::modal LABELS slow
           TIMEOUT 900)

@@ -12,6 +12,8 @@
 #include "drivers/aeroelastic_study.hpp"
 #include "drivers/setup.hpp"
 #include "io/config.hpp"
+#include "modal/campbell.hpp"
+#include "modal/eigen_solver.hpp"
 #include "post/spectrum.hpp"
 #include "test_util.hpp"
 
@@ -95,12 +97,50 @@ void expect_amplitudes_settle_with_edgewise_damping(const std::string& config) {
 
 TEST(Thesis43, PlainShellMeetsTheThesisWindows) {
   // The plain shell carries the thesis's load levels: its mass, 13.6 kg/m, is the blade's own.
-  // Measured: u -30.0 mm, tension 31.6 kN, axial stress 5.2 MPa. Its edgewise symmetric mode,
-  // 2.44 Hz at 50.6 rpm, lies 3.4 % below 3P (vawt-modal flags it), so v carries a lightly
-  // damped (0.55 %) 3P beat that keeps its amplitude changing over the 10 revolutions. The
-  // means (u, v, tension) start settled: the structure starts from its static centrifugal state.
+  // Measured: u -30.0 mm, tension 31.6 kN, axial stress 5.2 MPa. The means (u, v, tension) start
+  // settled: the structure starts from its static centrifugal state.
   const Result r = run_case("configs/sandia-17m-shell.yaml");
   print("shell", r);
+  // Its edgewise symmetric mode, with the stiffness about the shear centre (SPEC §2.2), sits at
+  // 3.66 Hz (4.3P) at 50.6 rpm, 8.5 % above 4P. (Fed the centroidal stiffness, it was 2.44 Hz,
+  // 3.4 % under 3P, and the chordwise amplitude grew from 57 to 100 mm over 5 revolutions.) So
+  // v's free response peaks at the mode the modal engine finds, and its amplitude no longer grows:
+  // the last revolution's range is within 15 % of the third's (a beat of the 0.55 %-damped mode
+  // moves it by about 10 %; a resonance grows it by tens of percent).
+  {
+    io::Case c = io::load_case(test::source_path("configs/sandia-17m-shell.yaml"));
+    const beam::BeamModel model = drivers::blade_model(c);
+    modal::ModalSettings ms;
+    ms.modes = 4;
+    const double omega = io::rotor_speed(c);
+    const modal::ModalResult modes = modal::SparseModalSolver(model).solve(omega, ms);
+    double f_edge = 0.0;
+    for (const auto& m : modes.modes) {
+      const modal::ModeLabel lab = modal::label_mode(model, m.shape);
+      if (f_edge == 0.0 && lab.family == "edgewise") f_edge = m.omega / core::two_pi;
+    }
+    ASSERT_GT(f_edge, 0.0);
+    const double f1p = omega / core::two_pi;
+    // The harmonics are the aerodynamic forcing (largest at 2P for two blades); what the mode
+    // adds is its free, lightly damped response, off the harmonics: the largest spectral line
+    // between 1P and 6P away from every harmonic bin lies at the mode, to the resolution of the
+    // spectrum (one bin, 1P / (revolutions after the start-up)).
+    const int per = static_cast<int>(r.samples_per_rev);
+    std::size_t peak = 0;
+    for (std::size_t i = static_cast<std::size_t>(per); i < static_cast<std::size_t>(6 * per);
+         ++i) {
+      if (i % static_cast<std::size_t>(per) == 0) continue;
+      if (peak == 0 || r.v_spectrum[i].second > r.v_spectrum[peak].second) peak = i;
+    }
+    const double bin = r.v_spectrum[1].first - r.v_spectrum[0].first;
+    std::cout << "  edgewise mode " << f_edge << " Hz (" << f_edge / f1p
+              << "P); largest non-harmonic v line " << r.v_spectrum[peak].first << " Hz ("
+              << r.v_spectrum[peak].second * 1e3 << " mm); v range revolution 3 "
+              << r.run.revolutions[2].eq_v_range * 1e3 << " mm, last "
+              << r.run.revolutions.back().eq_v_range * 1e3 << " mm\n";
+    EXPECT_NEAR(r.v_spectrum[peak].first, f_edge, 1.01 * bin);
+    EXPECT_LT(r.run.revolutions.back().eq_v_range, 1.15 * r.run.revolutions[2].eq_v_range);
+  }
   EXPECT_GE(-r.run.equator_u_mean, 0.015);
   EXPECT_LE(-r.run.equator_u_mean, 0.035);
   EXPECT_GE(r.run.root_tau_mean, 30e3);

@@ -149,8 +149,10 @@ TEST(Aeroelastic, InfinitelyStiffBladesGiveTheRigidRotorTorque) {
   const double elastic = worst_difference(1.0);
   std::cout << "[ rigid limit ] max |Q - Q_rigid| / mean |Q_rigid|: stiffness x 1e6 " << stiff
             << ", the real blade " << elastic << "\n";
-  EXPECT_LT(stiff, 1e-3);    // the 0.1 %
-  EXPECT_GT(elastic, 1e-2);  // while the real blade's deflections do change the torque
+  EXPECT_LT(stiff, 1e-3);  // the 0.1 %
+  // while the real blade's deflections do change the torque: by 0.9 % here, four orders of
+  // magnitude above the stiff limit (it was 1.6 % with the edgewise stiffness a0 times too small)
+  EXPECT_GT(elastic, 5e-3);
 }
 
 TEST(Aeroelastic, CentrifugalLoadAloneSettlesToTheStaticSolution) {

@@ -28,7 +28,7 @@ mk objective 's/objective: mass/objective: lightest/'
 check objective optimize.objective -- "$work/bad-objective.yaml"
 mk global 's/global: direct-l/global: simplex/'
 check global optimize.search.global -- "$work/bad-global.yaml"
-mk band 's/band_rpm: \[45, 55\]/band_rpm: [55, 45]/'
+mk band 's/band_rpm: \[48, 52\]/band_rpm: [52, 48]/'
 check band optimize.constraints.band_rpm -- "$work/bad-band.yaml"
 mk material 's/^  objective: mass/  objective: mass\n  choices: {section.material: [steel, unobtainium]}/'
 check material section.material -- "$work/bad-material.yaml"

@@ -1,4 +1,4 @@
-# Campbell diagram of sandia-17m (gnuplot /tmp/tmp.vPK7D8aFVP/out/modal-sandia-17m/.staging-5008/campbell.gp)
+# Campbell diagram of sandia-17m (gnuplot <staging>/campbell.gp)
 set terminal pngcairo size 1000,700 font ',11'
 set output 'campbell.png'
 set title 'Campbell diagram: sandia-17m'

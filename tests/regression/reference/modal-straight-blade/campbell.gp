@@ -1,4 +1,4 @@
-# Campbell diagram of straight-blade (gnuplot /tmp/tmp.vPK7D8aFVP/out/modal-straight-blade/.staging-5087/campbell.gp)
+# Campbell diagram of straight-blade (gnuplot <staging>/campbell.gp)
 set terminal pngcairo size 1000,700 font ',11'
 set output 'campbell.png'
 set title 'Campbell diagram: straight-blade'

@@ -11,18 +11,18 @@ geometry:
   straight_length_m: 6.21
 section:
   type: naca_shell
-  chord_m: 0.6551275858293033
-  thickness_ratio: 0.19854973025773975
-  wall_thickness_m: 0.0052853230479459039
+  chord_m: 0.48333333333333339
+  thickness_ratio: 0.16589999999999999
+  wall_thickness_m: 0.0038333333333333336
   spar:
     end_x_over_c: 0.3
-    wall_thickness_m: 0.0089779829577052439
+    wall_thickness_m: 0.0090000000000000011
   material: aluminium-6063-t6
 structure:
   mesh_elements: 64
 modal:
   modes: 8
-  rpm_min: 45
+  rpm_min: 48
   rpm_max: 70
   rpm_step: 1
 aero:
