@@ -207,7 +207,20 @@ Eigen::Index f_index(int node) {
   return 6 * static_cast<Eigen::Index>(node);
 }
 
-void assemble_tension_stiffening(BeamModel& model) {
+/// Consistent gravity load of a section (the applied force per length at the shear centre, SPEC
+/// §2.4's order f1 m1 f2 m2 f3 m3): m g (-j) with -j = cos(phi) e1 + sin(phi) e3, acting at the
+/// mass centre b x_alpha e2, whose moment about the shear centre is b x_alpha e2 x (-m g j).
+Vec6 gravity_load(const section::SectionProperties& p, const geometry::PathPoint& pt, double g) {
+  const double bx = p.semichord() * p.x_alpha;
+  const double sp = std::sin(pt.phi);
+  const double cp = std::cos(pt.phi);
+  Vec6 f;
+  f << cp, bx * sp, 0.0, 0.0, sp, -bx * cp;
+  return p.mass * g * f;
+}
+
+/// K_DD of a tension given at the nodes (SPEC §2.3: -int N^T Z_DD N ds with Z_DD = -tau0).
+SparseMatrix tension_stiffening(const BeamModel& model, const Eigen::VectorXd& tau_node) {
   const int n = model.elements();
   const auto& rule = core::gauss_legendre(model.options.gauss_points);
   Assembler kdd(model.nD(), model.nD());
@@ -218,7 +231,7 @@ void assemble_tension_stiffening(BeamModel& model) {
       const double xi = rule.points[q];
       const double w = rule.weights[q] * 0.5 * h;
       const double N[2] = {0.5 * (1.0 - xi), 0.5 * (1.0 + xi)};
-      const double tau = N[0] * model.tau0_node1(e) + N[1] * model.tau0_node1(e + 1);
+      const double tau = N[0] * tau_node(e) + N[1] * tau_node(e + 1);
       for (int i = 0; i < 2; ++i) {
         for (int j = 0; j < 2; ++j) {
           Mat6 B = Mat6::Zero();
@@ -229,7 +242,34 @@ void assemble_tension_stiffening(BeamModel& model) {
       }
     }
   }
-  model.KDD1 = kdd.finish();
+  return kdd.finish();
+}
+
+/// The saddle-point solve of the static problem with the D-block right-hand side given.
+StaticSolution solve_static_rhs(const BeamModel& model, double omega, const StiffnessTerms& terms,
+                                const Eigen::VectorXd& rhs_d) {
+  const Eigen::Index nF = model.nF();
+  const Eigen::Index nD = model.nD();
+  const double w2 = omega * omega;
+  SaddlePointSolver solver(model);
+  SaddlePointSolver::Coefficients c;
+  c.kd1 = terms.softening ? w2 : 0.0;
+  c.kdd1 = terms.stiffening ? w2 : 0.0;
+  c.kddg = terms.stiffening ? 1.0 : 0.0;
+  solver.factorize(c, "static solution at Omega = " + core::format_number(omega) + " rad/s");
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nF + nD);
+  rhs.tail(nD) = rhs_d;
+  const Eigen::VectorXd x = solver.solve(rhs);
+  if (!x.allFinite()) {
+    throw NumericalError("static solution: non-finite displacements at Omega = " +
+                         core::format_number(omega) + " rad/s");
+  }
+  const int n = model.elements();
+  StaticSolution out;
+  out.yF = x.head(nF);
+  out.yD = Eigen::VectorXd::Zero(6 * (n + 1));
+  out.yD.segment(6, nD) = x.tail(nD);
+  return out;
 }
 
 }  // namespace
@@ -257,6 +297,11 @@ BeamModel build_beam_model(geometry::BladePathPtr path, section::SectionTable se
   Assembler kff(model.nF(), model.nF()), kfd(model.nF(), model.nD());
   Assembler mass(model.nD(), model.nD()), cor(model.nD(), model.nD()), kd(model.nD(), model.nD());
   model.f_ss1 = Eigen::VectorXd::Zero(model.nD());
+  model.f_g = Eigen::VectorXd::Zero(model.nD());
+  if (!(options.gravity >= 0.0) || !std::isfinite(options.gravity)) {
+    throw InputError("structure.gravity_mps2", core::format_number(options.gravity),
+                     "a finite acceleration >= 0 in m/s^2 (0: no gravity)");
+  }
   Eigen::VectorXd lumped_mass_for_tension = Eigen::VectorXd::Zero(n + 1);
   bool uniform_mass = true;
   const double mass0 = model.section_at(0.0).mass;
@@ -291,6 +336,8 @@ BeamModel build_beam_model(geometry::BladePathPtr path, section::SectionTable se
           kd.add(Di, Dj, nn * in.KD1);
         }
         if (Di >= 0) model.f_ss1.segment<6>(Di) -= w * N[i] * in.fss1;
+        if (Di >= 0 && options.gravity > 0.0)
+          model.f_g.segment<6>(Di) += w * N[i] * gravity_load(sp, pt, options.gravity);
       }
     }
   }
@@ -313,6 +360,7 @@ BeamModel build_beam_model(geometry::BladePathPtr path, section::SectionTable se
   }
   model.tension_used = tm;
   model.KDD1 = SparseMatrix(model.nD(), model.nD());
+  model.KDDg = SparseMatrix(model.nD(), model.nD());
   model.tau0_node1.resize(n + 1);
   if (tm == TensionModel::kClosedForm) {
     const double h_half = 0.5 * model.path->height();
@@ -322,11 +370,18 @@ BeamModel build_beam_model(geometry::BladePathPtr path, section::SectionTable se
                                 *tropo, h_half, model.node_point[static_cast<std::size_t>(i)].r);
     }
   } else {
-    const StaticSolution st = solve_static(model, 1.0, {false, false});
+    const StaticSolution st = solve_static_rhs(model, 1.0, {false, false}, model.f_ss1);
     for (int i = 0; i <= n; ++i)
       model.tau0_node1(i) = st.yF(6 * i + kTau);
   }
-  assemble_tension_stiffening(model);
+  model.KDD1 = tension_stiffening(model, model.tau0_node1);
+  model.tau0_g = Eigen::VectorXd::Zero(n + 1);
+  if (options.gravity > 0.0) {
+    const StaticSolution st = solve_static_rhs(model, 0.0, {false, false}, model.f_g);
+    for (int i = 0; i <= n; ++i)
+      model.tau0_g(i) = st.yF(6 * i + kTau);
+  }
+  model.KDDg = tension_stiffening(model, model.tau0_g);
   return model;
 }
 
@@ -334,7 +389,8 @@ SparseMatrix rotating_stiffness(const BeamModel& model, double omega, const Stif
   SparseMatrix K(model.nD(), model.nD());
   const double w2 = omega * omega;
   // Sum with both patterns always present so that the sparsity pattern does not depend on omega.
-  K = (terms.softening ? w2 : 0.0) * model.KD1 + (terms.stiffening ? w2 : 0.0) * model.KDD1;
+  K = (terms.softening ? w2 : 0.0) * model.KD1 + (terms.stiffening ? w2 : 0.0) * model.KDD1 +
+      (terms.stiffening ? 1.0 : 0.0) * model.KDDg;
   return K;
 }
 
@@ -367,26 +423,9 @@ SparseMatrix saddle_point(const SparseMatrix& K_FF, const SparseMatrix& K_FD,
 
 StaticSolution solve_static(const BeamModel& model, double omega, const StiffnessTerms& terms,
                             const Eigen::VectorXd& extra_load) {
-  const Eigen::Index nF = model.nF();
-  const Eigen::Index nD = model.nD();
-  const double w2 = omega * omega;
-  SaddlePointSolver solver(model);
-  solver.factorize({terms.softening ? w2 : 0.0, terms.stiffening ? w2 : 0.0},
-                   "static solution at Omega = " + core::format_number(omega) + " rad/s");
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nF + nD);
-  rhs.tail(nD) = w2 * model.f_ss1;
-  if (extra_load.size() == nD) rhs.tail(nD) += extra_load;
-  const Eigen::VectorXd x = solver.solve(rhs);
-  if (!x.allFinite()) {
-    throw NumericalError("static solution: non-finite displacements at Omega = " +
-                         core::format_number(omega) + " rad/s");
-  }
-  const int n = model.elements();
-  StaticSolution out;
-  out.yF = x.head(nF);
-  out.yD = Eigen::VectorXd::Zero(6 * (n + 1));
-  out.yD.segment(6, nD) = x.tail(nD);
-  return out;
+  Eigen::VectorXd rhs = omega * omega * model.f_ss1 + model.f_g;
+  if (extra_load.size() == model.nD()) rhs += extra_load;
+  return solve_static_rhs(model, omega, terms, rhs);
 }
 
 Eigen::MatrixXd condensed_stiffness_dense(const BeamModel& model, const SparseMatrix& Kd) {

@@ -59,6 +59,10 @@ struct BeamModel {
   Eigen::VectorXd f_ss1;       ///< consistent load of -f_ss per unit Omega^2 (the applied
                                ///< centrifugal force), size nD [kg m]
   Eigen::VectorXd tau0_node1;  ///< pre-tension per unit Omega^2 at the nodes, size N+1 [kg m]
+  Eigen::VectorXd f_g;         ///< consistent gravity load (the applied force), size nD [N]
+                               ///< (zero without gravity)
+  Eigen::VectorXd tau0_g;      ///< tension of the static solution under gravity alone, N+1 [N]
+  SparseMatrix KDDg;           ///< tension stiffening by tau0_g, nD x nD [N] (zero without)
   TensionModel tension_used = TensionModel::kStatic;  ///< kClosedForm or kStatic
   double blade_mass = 0.0;                            ///< integral of sigma A over the blade [kg]
 
@@ -76,7 +80,8 @@ struct BeamModel {
 BeamModel build_beam_model(geometry::BladePathPtr path, section::SectionTable sections,
                            const BeamOptions& options);
 
-/// K_D + K_DD at rotor speed omega [rad/s] for the selected terms (sparse, nD x nD).
+/// K_D + K_DD at rotor speed omega [rad/s] for the selected terms (sparse, nD x nD); K_DD holds the
+/// gravity tension's stiffening too (KDDg, zero without gravity).
 SparseMatrix rotating_stiffness(const BeamModel& model, double omega, const StiffnessTerms& terms);
 
 /// The sparse saddle-point matrix [K_FF K_FD; K_DF Kd] with Kd given (nD x nD), order (yF, yD).
@@ -91,8 +96,9 @@ struct StaticSolution {
   Eigen::VectorXd yF;  ///< generalized forces at all N+1 nodes, 6(N+1)
 };
 
-/// Linear static solution under the steady centrifugal load at rotor speed omega [rad/s] plus an
-/// optional extra load on the D dofs (size nD, may be empty), with the chosen rotating terms.
+/// Linear static solution under the steady centrifugal load at rotor speed omega [rad/s] and the
+/// gravity load (when the model has gravity) plus an optional extra load on the D dofs (size nD,
+/// may be empty), with the chosen rotating terms (stiffening: by both pre-tensions).
 StaticSolution solve_static(const BeamModel& model, double omega, const StiffnessTerms& terms,
                             const Eigen::VectorXd& extra_load = Eigen::VectorXd());
 

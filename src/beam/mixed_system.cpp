@@ -29,6 +29,7 @@ MixedSystem full_system(const BeamModel& model) {
   s.C1 = model.C1;
   s.KD1 = model.KD1;
   s.KDD1 = model.KDD1;
+  s.KDDg = model.KDDg;
   const int n = model.elements();
   for (int i = 0; i <= n; ++i) {
     for (int c = 0; c < 6; ++c)
@@ -44,6 +45,8 @@ MixedSystem full_system(const BeamModel& model) {
 }
 
 bool is_mirror_symmetric(const BeamModel& model) {
+  // Gravity pulls the upper half's tension above the lower half's: no mirror symmetry.
+  if (model.options.gravity > 0.0) return false;
   const int n = model.elements();
   if (n % 2 != 0) return false;
   const double L = model.length();
@@ -127,7 +130,8 @@ MixedSystem mirror_system(const BeamModel& model, int parity) {
   s.C1 = PDt * model.C1 * s.expand_D;
   s.KD1 = PDt * model.KD1 * s.expand_D;
   s.KDD1 = PDt * model.KDD1 * s.expand_D;
-  for (SparseMatrix* A : {&s.K_FF, &s.K_FD, &s.M, &s.C1, &s.KD1, &s.KDD1}) {
+  s.KDDg = PDt * model.KDDg * s.expand_D;
+  for (SparseMatrix* A : {&s.K_FF, &s.K_FD, &s.M, &s.C1, &s.KD1, &s.KDD1, &s.KDDg}) {
     A->prune(0.0);  // cancelled couplings of the other class
     A->makeCompressed();
   }

@@ -28,9 +28,9 @@
 namespace vawt::beam {
 
 struct MixedSystem {
-  SparseMatrix K_FF, K_FD, M, C1, KD1, KDD1;  ///< as in BeamModel, in this system's unknowns
-  std::vector<int> f_node;                    ///< mesh node of every F unknown, size nF
-  std::vector<int> d_node;                    ///< mesh node of every D unknown, size nD
+  SparseMatrix K_FF, K_FD, M, C1, KD1, KDD1, KDDg;  ///< as in BeamModel, in this system's unknowns
+  std::vector<int> f_node;                          ///< mesh node of every F unknown, size nF
+  std::vector<int> d_node;                          ///< mesh node of every D unknown, size nD
   SparseMatrix expand_D;  ///< full-blade D vector = expand_D * this system's D vector
   SparseMatrix expand_F;  ///< full-blade F vector = expand_F * this system's F vector
   int parity = 0;         ///< +1 symmetric class, -1 antisymmetric, 0 whole blade

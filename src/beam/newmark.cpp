@@ -25,6 +25,7 @@ NewmarkIntegrator::NewmarkIntegrator(const BeamModel& model, const NewmarkSettin
   SaddlePointSolver::Coefficients c;
   c.kd1 = settings.terms.softening ? w2 : 0.0;
   c.kdd1 = settings.terms.stiffening ? w2 : 0.0;
+  c.kddg = settings.terms.stiffening ? 1.0 : 0.0;
   c.mass = 4.0 / (gamma_ * h * h);
   c.coriolis = 2.0 * cor / (gamma_ * h);
   solver_ = std::make_unique<SaddlePointSolver>(model);

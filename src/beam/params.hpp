@@ -21,6 +21,10 @@ struct BeamOptions {
   bool thesis_inertia44 = false;  ///< M(4,4) = (1 - lambda^2) b^2 r_a^2 and K_D(4,4) = -b^2 x_a^2
                                   ///< as printed (default: (1 - lambda) b^2 r_a^2 and 0; SPEC §2.4)
   int gauss_points = 3;  ///< quadrature points per element [-]
+  /// Gravitational acceleration along -j, the rotation axis pointing up [m/s^2]; 0: no gravity.
+  /// Along the axis it is the same in every rotating position, so the rotating-frame system stays
+  /// time-invariant: a static load and the tension it causes (SPEC §2.4 extended).
+  double gravity = 0.0;
 };
 
 /// Which Omega-dependent terms enter the stiffness.

@@ -56,8 +56,8 @@ SaddlePointSolver::SaddlePointSolver(const MixedSystem& model, const SparseMatri
     }
     return A;
   };
-  const SparseMatrix d_pattern =
-      ones(model.KD1) + ones(model.KDD1) + ones(model.M) + ones(model.C1) + ones(extra_d);
+  const SparseMatrix d_pattern = ones(model.KD1) + ones(model.KDD1) + ones(model.M) +
+                                 ones(model.C1) + ones(extra_d) + ones(model.KDDg);
   Sp_ = permuted(saddle_point(model.K_FF, model.K_FD, d_pattern));
   base_ = values_on_pattern(Sp_, permuted(saddle_point(model.K_FF, model.K_FD, zero_d)));
   auto d_only = [&](const SparseMatrix& D) {
@@ -73,6 +73,7 @@ SaddlePointSolver::SaddlePointSolver(const MixedSystem& model, const SparseMatri
   };
   kd1_ = d_only(model.KD1);
   kdd1_ = d_only(model.KDD1);
+  kddg_ = d_only(model.KDDg);
   mass_ = d_only(model.M);
   cor_ = d_only(model.C1);
   extra_ = d_only(extra_d);
@@ -88,7 +89,8 @@ SaddlePointSolver::SaddlePointSolver(const MixedSystem& model, const SparseMatri
 
 void SaddlePointSolver::factorize(const Coefficients& c, const std::string& what) {
   Eigen::Map<Eigen::VectorXd> v(Sp_.valuePtr(), Sp_.nonZeros());
-  v = base_ + c.kd1 * kd1_ + c.kdd1 * kdd1_ + c.mass * mass_ + c.coriolis * cor_ + c.extra * extra_;
+  v = base_ + c.kd1 * kd1_ + c.kdd1 * kdd1_ + c.mass * mass_ + c.coriolis * cor_ +
+      c.extra * extra_ + c.kddg * kddg_;
   use_ldlt_ = false;
   if (c.coriolis == 0.0) {
     if (!ldlt_analyzed_) {

@@ -2,7 +2,7 @@
 /// \file
 /// Sparse direct solver for the mixed-FEM saddle-point matrices (SPEC.md §2.3), with SuiteSparse:
 ///     S = [ K_FF   K_FD                                   ]   (order yF, yD)
-///         [ K_DF   a KD1 + b KDD1 + c M + d C1 + e Kextra ]
+///         [ K_DF   a KD1 + b KDD1 + c M + d C1 + e Kextra + g KDDg ]
 /// the forms every vawt solve needs (static: a = b = Omega^2; modal shift-invert at sigma:
 /// c = sigma^2, d = sigma Omega; Newmark: c = 4/dt^2, ...).
 ///
@@ -39,6 +39,8 @@ class SaddlePointSolver {
     double mass = 0.0;      ///< c: factor on M
     double coriolis = 0.0;  ///< d: factor on C1 (makes S unsymmetric)
     double extra = 0.0;     ///< e: factor on the extra D-block matrix given at construction
+    double kddg = 1.0;      ///< factor on KDDg (the gravity tension's stiffening, zero without
+                            ///< gravity): 1, or 0 with the stiffening switched off
   };
 
   /// `extra` (nD x nD, optional, symmetric) joins the D block's pattern, e.g. a damping matrix.
@@ -60,7 +62,8 @@ class SaddlePointSolver {
  private:
   Eigen::PermutationMatrix<Eigen::Dynamic> perm_;  ///< original -> banded node order
   SparseMatrix Sp_;  ///< permuted matrix; its values are recombined on every factorization
-  Eigen::VectorXd base_, kd1_, kdd1_, mass_, cor_, extra_;  ///< value arrays on Sp_'s pattern
+  Eigen::VectorXd base_, kd1_, kdd1_, kddg_, mass_, cor_,
+      extra_;  ///< value arrays on Sp_'s pattern
   Eigen::CholmodSimplicialLDLT<SparseMatrix, Eigen::Lower> ldlt_;
   Eigen::UmfPackLU<SparseMatrix> lu_;
   bool ldlt_analyzed_ = false;

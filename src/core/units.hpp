@@ -8,6 +8,8 @@ namespace vawt::core {
 
 inline constexpr double pi = 3.14159265358979323846;
 inline constexpr double two_pi = 2.0 * pi;
+/// Standard acceleration of gravity [m/s^2] (CGPM 1901, exact by definition).
+inline constexpr double standard_gravity = 9.80665;
 
 /// Rotor speed: revolutions per minute -> rad/s.
 inline constexpr double rpm_to_rad_s(double rpm) {

@@ -43,7 +43,7 @@ AeroelasticSimulation::AeroelasticSimulation(const beam::BeamModel& model, aero:
   ns.coriolis = settings.coriolis;
   ns.terms = settings.terms;
   newmark_ = std::make_unique<beam::NewmarkIntegrator>(model, ns);
-  centrifugal_ = op.omega * op.omega * model.f_ss1;
+  steady_load_ = op.omega * op.omega * model.f_ss1 + model.f_g;
 
   // Spread weights: integral of each FEM hat function over each aerodynamic element.
   const auto& sa = vortex_.node_arc_lengths();
@@ -65,8 +65,8 @@ AeroelasticSimulation::AeroelasticSimulation(const beam::BeamModel& model, aero:
     }
   }
   const int nb = vortex_.params().blades;
-  loads_.assign(static_cast<std::size_t>(nb), centrifugal_);
-  beam::NewmarkState start = newmark_->initial_state(centrifugal_);
+  loads_.assign(static_cast<std::size_t>(nb), steady_load_);
+  beam::NewmarkState start = newmark_->initial_state(steady_load_);
   if (settings.initial == InitialState::kStatic) {
     // Equilibrium K y = F_c: zero velocity and acceleration.
     const beam::StaticSolution st = beam::solve_static(model, op.omega, settings.terms);
@@ -136,7 +136,7 @@ void AeroelasticSimulation::update_loads() {
   const int n = model_.elements();
   for (int b = 0; b < p.blades; ++b) {
     Eigen::VectorXd& F = loads_[static_cast<std::size_t>(b)];
-    F = centrifugal_;
+    F = steady_load_;
     if (!settings_.aero_loads) continue;
     const auto& loads = vortex_.loads()[static_cast<std::size_t>(b)];
     for (std::size_t e = 0; e < loads.size(); ++e) {

@@ -80,7 +80,7 @@ class AeroelasticSimulation {
   std::unique_ptr<beam::NewmarkIntegrator> newmark_;
   std::vector<beam::NewmarkState> states_;
   std::vector<Eigen::VectorXd> loads_;
-  Eigen::VectorXd centrifugal_;
+  Eigen::VectorXd steady_load_;  ///< centrifugal + gravity load on the D dofs [N]
   /// consistent-load weights: aero element e -> (FEM node, weight [m]) pairs
   std::vector<std::vector<std::pair<int, double>>> spread_;
   double d0_mid_ = 0.0;

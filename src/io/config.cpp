@@ -312,7 +312,8 @@ nlohmann::json section_summary(const section::SectionSpec& spec, const section::
 beam::BeamOptions read_structure(const std::optional<Node>& s) {
   beam::BeamOptions b;
   if (!s) return b;
-  s->expect_keys({"mesh_elements", "tension", "mass_offset", "inertia44", "gauss_points"});
+  s->expect_keys(
+      {"mesh_elements", "tension", "mass_offset", "inertia44", "gauss_points", "gravity_mps2"});
   b.elements = s->integer_or("mesh_elements", b.elements, "an integer number of elements (>= 2)");
   if (b.elements < 2) {
     throw InputError(s->path() + ".mesh_elements", std::to_string(b.elements),
@@ -325,6 +326,8 @@ beam::BeamOptions read_structure(const std::optional<Node>& s) {
   b.mass_offset = s->boolean_or("mass_offset", true);
   b.thesis_inertia44 = s->choice_or("inertia44", "default", {"default", "thesis"}) == "thesis";
   b.gauss_points = s->integer_or("gauss_points", b.gauss_points, "2 to 8 points per element");
+  b.gravity = s->non_negative_or("gravity_mps2", 0.0,
+                                 "an acceleration in m/s^2 (>= 0; 9.80665 standard, 0 none)");
   s->finish();
   return b;
 }
@@ -688,6 +691,11 @@ void apply_overrides(Case& c, const Overrides& o) {
   if (o.no_stiffening) m.modal.terms.stiffening = false;
   if (o.no_softening) m.modal.terms.softening = false;
   if (o.no_mass_offset) c.beam.mass_offset = false;
+  if (o.gravity && o.no_gravity) {
+    throw InputError("--gravity", "with --no-gravity", "one of the two");
+  }
+  if (o.gravity) c.beam.gravity = core::standard_gravity;
+  if (o.no_gravity) c.beam.gravity = 0.0;
   if (o.dense) m.dense = true;
   validate_modal(m, [&](const std::string& key) -> std::string {
     if (key == "rpm_min" && o.rpm_min) return "--rpm-min";

@@ -133,6 +133,7 @@ struct Overrides {
   std::optional<int> mesh_elements;                  ///< --mesh-elements
   bool no_coriolis = false, no_stiffening = false, no_softening = false;
   bool no_mass_offset = false, dense = false;
+  bool gravity = false, no_gravity = false;  ///< --gravity (standard g), --no-gravity
   // operating point and time stepping (vawt-transient)
   std::optional<double> tsr;               ///< --tsr [-]
   std::optional<double> wind_speed_mps;    ///< --wind-speed [m/s]

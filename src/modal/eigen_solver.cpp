@@ -166,6 +166,7 @@ std::vector<Mode> solve_system(ClassSolver& cs, int n_elem, double omega_rotor, 
   beam::SaddlePointSolver::Coefficients coeffs;
   coeffs.kd1 = settings.terms.softening ? w2 : 0.0;
   coeffs.kdd1 = settings.terms.stiffening ? w2 : 0.0;
+  coeffs.kddg = settings.terms.stiffening ? 1.0 : 0.0;
   coeffs.mass = sigma * sigma;
   coeffs.coriolis = sigma * cor;
   cs.solver.factorize(coeffs, where);

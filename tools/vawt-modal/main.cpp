@@ -34,6 +34,9 @@ int main(int argc, char** argv) {
   app.add_flag("--no-stiffening", o.no_stiffening, "drop the tension stiffening K_DD");
   app.add_flag("--no-softening", o.no_softening, "drop the centrifugal softening K_D");
   app.add_flag("--no-mass-offset", o.no_mass_offset, "set the mass-centre offset x_alpha to zero");
+  app.add_flag("--gravity", o.gravity,
+               "gravity along the axis (9.80665 m/s^2): its static load and tension");
+  app.add_flag("--no-gravity", o.no_gravity, "no gravity, whatever structure.gravity_mps2 says");
   app.add_flag("--dense", o.dense, "use the dense reference eigensolver (small meshes)");
   app.add_flag("--plot", plot, "write campbell.png and modes.png with gnuplot");
   app.add_flag("--quiet", quiet, "print nothing but errors");

@@ -85,6 +85,8 @@ int main(int argc, char** argv) {
   app.add_option("--steps-per-rev", o.steps_per_rev, "aerodynamic time steps per revolution");
   app.add_option("--elements", o.aero_elements, "aerodynamic elements per blade");
   app.add_option("--threads", o.threads, "OpenMP threads for the wake");
+  app.add_flag("--gravity", o.gravity, "gravity along the axis (9.80665 m/s^2) on the blades");
+  app.add_flag("--no-gravity", o.no_gravity, "no gravity, whatever structure.gravity_mps2 says");
   app.add_option("--data-dir", data_dir, "folder searched for airfoil tables");
   app.add_flag("--plot", plot, "torque, element-load and power-curve PNGs (gnuplot)");
   app.add_flag("--quiet", quiet, "no progress bar, no summary on stdout");
