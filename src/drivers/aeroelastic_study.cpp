@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "core/frames.hpp"
 #include "core/units.hpp"
+#include "drivers/fatigue_study.hpp"
 #include "drivers/progress.hpp"
 #include "drivers/setup.hpp"
 #include "io/vtk.hpp"
@@ -230,6 +231,34 @@ AeroelasticRun run_aeroelastic(const beam::BeamModel& model, const AeroelasticSe
 
 namespace {
 
+/// Fatigue rates of blade 1's trailing edge at the root and the stations, over the whole
+/// revolutions after the start-up transient (the vibratory stress's window).
+FatiguePoint fatigue_point(const AeroelasticRun& run, const AeroelasticSettings& s,
+                           const post::FatigueSettings& f) {
+  FatiguePoint p;
+  p.wind_speed = run.wind_speed;
+  const auto spr = static_cast<std::size_t>(s.run.steps_per_rev);
+  const std::size_t revs = run.records.size() / spr;
+  const std::size_t skip =
+      revs > 0 ? std::min(static_cast<std::size_t>(std::max(0, s.transient_revs)), revs - 1) : 0;
+  const std::size_t k0 = skip * spr, k1 = revs * spr;
+  const double seconds = static_cast<double>(k1 - k0) * run.op.dt;
+  const double nrev = static_cast<double>(revs - skip);
+  std::vector<double> x;
+  for (std::size_t k = k0; k < k1; ++k)
+    x.push_back(run.records[k].blades.front().root_stress_te);
+  p.stations.push_back(station_fatigue("root_te", 1.0, x, seconds, nrev, f));
+  for (std::size_t i = 0; i < s.run.stations.size(); ++i) {
+    x.clear();
+    for (std::size_t k = k0; k < k1; ++k)
+      x.push_back(run.records[k].blades.front().station_stress_te[i]);
+    std::ostringstream name;
+    name << 's' << s.run.stations[i] << "_te";
+    p.stations.push_back(station_fatigue(name.str(), s.run.stations[i], x, seconds, nrev, f));
+  }
+  return p;
+}
+
 void plot_history(const io::Case& c, const AeroelasticRun& run, const std::string& script) {
   std::ofstream gp(script);
   gp << "set terminal pngcairo size 1000,900 font ',10'\nset output 'displacement.png'\n"
@@ -399,7 +428,9 @@ void write_aeroelastic_study(const io::Case& c, const beam::BeamModel& model,
   nlohmann::json points = nlohmann::json::array();
   double seconds = 0.0;
   bool partial = false;
+  std::vector<FatiguePoint> fatigue;
   for (const auto& r : runs) {
+    if (c.fatigue.enabled) fatigue.push_back(fatigue_point(r, s, c.fatigue));
     seconds += r.seconds;
     partial = partial || r.partial;
     nlohmann::json revs = nlohmann::json::array();
@@ -422,6 +453,12 @@ void write_aeroelastic_study(const io::Case& c, const beam::BeamModel& model,
                       {"structure_time_s", r.structure_seconds},
                       {"interactions", r.interactions},
                       {"snapshots", r.snapshots}});
+    if (c.fatigue.enabled) {
+      nlohmann::json st = nlohmann::json::array();
+      for (const auto& q : fatigue.back().stations)
+        st.push_back(to_json(q));
+      points.back()["fatigue"] = st;
+    }
   }
   nlohmann::json j = {{"case", c.name},
                       {"config", c.config_path},
@@ -449,14 +486,16 @@ void write_aeroelastic_study(const io::Case& c, const beam::BeamModel& model,
                         {"reference_frequency_rad_s", main.omega_ref}}},
                       {"run_time_s", seconds},
                       {"points", points}};
+  std::vector<std::string> scripts;
+  if (c.fatigue.enabled) write_fatigue(c.fatigue, fatigue, out, j, plot, scripts, c.name);
   io::write_json(out.file("summary.json"), j);
   if (plot) {
-    std::vector<std::string> scripts;
-    scripts.push_back(out.file("displacement.gp"));
+    const std::string history_script = out.file("displacement.gp");
+    scripts.push_back(history_script);
     out.file("displacement.png");
     scripts.push_back(out.file("displacement_stress.gp"));
     out.file("root_stress.png");
-    plot_history(c, main, scripts.front());
+    plot_history(c, main, history_script);
     {
       scripts.push_back(out.file("spectra.gp"));
       out.file("spectra.png");

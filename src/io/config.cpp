@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "core/units.hpp"
+#include "io/fatigue_config.hpp"
 #include "io/yaml_reader.hpp"
 #include "section/spec.hpp"
 #include "section/thin_walled.hpp"
@@ -525,7 +526,7 @@ Case read_case(const Node& root, const std::string& file, const LoadOptions& opt
   Case c;
   c.config_path = file;
   root.expect_keys({"name", "rotor", "geometry", "section", "structure", "modal", "aero", "wind",
-                    "transient", "optimize"});
+                    "transient", "optimize", "fatigue"});
   root.ignore("optimize");  // vawt-optimize's own section (optimize/problem.hpp)
   c.name = root.text_or("name", std::filesystem::path(file).stem().string(), "a case name");
   const Node rotor = root.child("rotor");
@@ -555,6 +556,7 @@ Case read_case(const Node& root, const std::string& file, const LoadOptions& opt
   c.aero = with_file(file, [&] { return read_aero(root.optional_child("aero"), c); });
   c.wind = with_file(file, [&] { return read_wind(root.optional_child("wind")); });
   c.transient = with_file(file, [&] { return read_transient(root.optional_child("transient")); });
+  c.fatigue = with_file(file, [&] { return read_fatigue(root.optional_child("fatigue")); });
   root.finish();
   c.data_dir = opt.data_dir;
   // the config's own operating point (the command line may replace it: apply_overrides)

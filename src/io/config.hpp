@@ -29,6 +29,7 @@
 #include "coupling/params.hpp"
 #include "geometry/blade_path.hpp"
 #include "modal/settings.hpp"
+#include "post/fatigue_params.hpp"
 #include "section/properties.hpp"
 #include "section/spec.hpp"
 
@@ -100,6 +101,7 @@ struct Case {
   AeroConfig aero;
   WindConfig wind;
   TransientConfig transient;
+  post::FatigueSettings fatigue;  ///< config section "fatigue" (io/fatigue_config.hpp)
   std::string data_dir;  ///< where relative data files are looked for (LoadOptions::data_dir)
   /// The operating points' wind speeds [m/s] (the wind section, or the command line's --tsr,
   /// --wind-speed or a sweep: apply_overrides); empty: none given.
