@@ -10,3 +10,6 @@ target_link_libraries(vawt-transient PRIVATE vawt::drivers vawt_cli vawt::warnin
 
 add_executable(vawt-optimize vawt-optimize/main.cpp)
 target_link_libraries(vawt-optimize PRIVATE vawt::drivers vawt_cli vawt::warnings)
+
+add_executable(vawt-cases vawt-cases/main.cpp)
+target_link_libraries(vawt-cases PRIVATE vawt::drivers vawt_cli vawt::warnings)

@@ -159,6 +159,8 @@ void plot_elements(const io::Case& c, const RigidRun& run, const std::string& sc
   gp << "unset multiplot\n";
 }
 
+}  // namespace
+
 void plot_power_curve(const io::Case& c, const std::vector<RigidRun>& runs,
                       const std::string& script) {
   std::ofstream gp(script);
@@ -170,8 +172,6 @@ void plot_power_curve(const io::Case& c, const std::vector<RigidRun>& runs,
     gp << r.tsr << ' ' << r.cp << '\n';
   gp << "e\n";
 }
-
-}  // namespace
 
 void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vector<RigidRun>& runs,
                        io::Staging& out, bool plot, std::ostream& log) {

@@ -69,6 +69,10 @@ struct RigidRun {
 /// Runs one operating point (io::operating_point). Snapshots go into `out` (may be null).
 RigidRun run_rigid(const RigidSettings& s, const core::OperatingPoint& op, io::Staging* out);
 
+/// The power curve's gnuplot script (power_curve.png): CP against TSR of the runs (a sweep).
+void plot_power_curve(const io::Case& c, const std::vector<RigidRun>& runs,
+                      const std::string& script);
+
 void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vector<RigidRun>& runs,
                        io::Staging& out, bool plot, std::ostream& log);
 

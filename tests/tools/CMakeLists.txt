@@ -57,3 +57,23 @@ add_test(NAME tools.modal_ignores_missing_airfoil
                  ${PROJECT_SOURCE_DIR}/configs/sandia-17m.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/modal-missing-airfoil)
 set_tests_properties(tools.modal_ignores_missing_airfoil PROPERTIES LABELS "unit;tools" TIMEOUT 120)
+
+# vawt-cases: a case list gathered equals the in-process sweep (local, GNU parallel, resumed).
+add_test(NAME tools.cases.sweep
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cases_sweep.sh $<TARGET_FILE:vawt-cases>
+                 $<TARGET_FILE:vawt-transient> ${PROJECT_SOURCE_DIR}/configs/sandia-17m.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/cases)
+set_tests_properties(tools.cases.sweep PROPERTIES LABELS "verification;tools" TIMEOUT 300)
+add_test(NAME tools.fatigue.transient
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fatigue_transient.sh $<TARGET_FILE:vawt-transient>
+                 $<TARGET_FILE:vawt-cases> ${PROJECT_SOURCE_DIR}/configs/sandia-17m.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/fatigue)
+set_tests_properties(tools.fatigue.transient PROPERTIES LABELS "verification;tools" TIMEOUT 300)
+# A private single-node Slurm on localhost (needs root, munge and slurm-wlm: scripts/setup
+# --slurm; skipped, and passing, without them).
+add_test(NAME tools.cases.slurm
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_localhost.sh $<TARGET_FILE:vawt-cases>
+                 $<TARGET_FILE:vawt-transient> ${PROJECT_SOURCE_DIR}/configs/sandia-17m.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/slurm)
+set_tests_properties(tools.cases.slurm PROPERTIES LABELS "verification;tools;slurm" TIMEOUT 300
+                     RUN_SERIAL TRUE)
