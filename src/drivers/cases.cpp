@@ -94,6 +94,13 @@ nlohmann::json read_summary(const io::CaseList& list, const std::string& id) {
 
 }  // namespace
 
+std::string executable_dir() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw core::Error("cannot find this executable's folder (/proc/self/exe)");
+  return self.parent_path().string();
+}
+
 std::string run_one(const io::CaseList& list, const std::string& id, const CaseRunOptions& o,
                     std::ostream& log) {
   io::case_index(list, id);  // a known id

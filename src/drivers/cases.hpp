@@ -32,6 +32,9 @@ struct CaseRunOptions {
   int jobs = 1;         ///< cases at once (run_all)
 };
 
+/// The folder of the running executable (/proc/self/exe; the tools are installed side by side).
+std::string executable_dir();
+
 /// Runs one case; returns its status ("done", "failed", or "skipped" when it was done already).
 std::string run_one(const io::CaseList& list, const std::string& id, const CaseRunOptions& o,
                     std::ostream& log);

@@ -82,13 +82,13 @@ SweepAxis parse_sweep(const std::string& text) {
   return a;
 }
 
-std::string config_with(const std::string& config_path,
-                        const std::vector<std::pair<std::string, std::string>>& values) {
+std::string yaml_with(const std::string& yaml, const std::string& name,
+                      const std::vector<std::pair<std::string, std::string>>& values) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(config_path);
+    root = YAML::Load(yaml);
   } catch (const YAML::Exception& e) {
-    throw InputError(config_path, "", std::string("a readable YAML file (") + e.what() + ")");
+    throw InputError(name, "", std::string("readable YAML (") + e.what() + ")");
   }
   for (const auto& [key, value] : values) {
     const std::vector<std::string> parts = split(key, '.');
@@ -107,37 +107,59 @@ std::string config_with(const std::string& config_path,
         if (parts[1] != k) cur.remove(k);
       }
     }
-    cur[parts.back()] = value;
+    if (!value.empty() && value.front() == '[') {
+      try {
+        cur[parts.back()] = YAML::Load(value);  // a list, e.g. [0.25, 0.5]
+      } catch (const YAML::Exception&) {
+        throw InputError("--sweep " + key, value, "a YAML list [a, b, ...]");
+      }
+    } else {
+      cur[parts.back()] = value;
+    }
   }
   YAML::Emitter em;
   em << root;
   return std::string(em.c_str()) + "\n";
 }
 
+std::string config_with(const std::string& config_path,
+                        const std::vector<std::pair<std::string, std::string>>& values) {
+  std::ifstream is(config_path);
+  if (!is) throw InputError(config_path, "", "a readable config file");
+  std::ostringstream text;
+  text << is.rdbuf();
+  return yaml_with(text.str(), config_path, values);
+}
+
 std::string case_dir(const CaseList& list, const std::string& id) {
   return (fs::path(list.dir) / id).string();
 }
 
-CaseList make_cases(const std::string& config_path, const std::vector<SweepAxis>& axes,
-                    const std::string& tool, const std::string& dir) {
+namespace {
+
+std::string case_id(std::size_t n, std::size_t total) {
+  const std::size_t width = std::max<std::size_t>(3, std::to_string(total).size());
+  const std::string num = std::to_string(n + 1);
+  return "case-" + std::string(width - std::min(num.size(), width), '0') + num;
+}
+
+void check_tool(const std::string& tool) {
   if (std::find(kTools.begin(), kTools.end(), tool) == kTools.end()) {
     throw InputError("--tool", tool, "modal, transient or transient-rigid");
   }
+}
+
+}  // namespace
+
+CaseList make_cases(const std::string& config_path, const std::vector<SweepAxis>& axes,
+                    const std::string& tool, const std::string& dir) {
+  check_tool(tool);
   if (axes.empty()) throw InputError("--sweep", "", "at least one --sweep KEY=V1,V2,...");
   for (std::size_t i = 0; i < axes.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (axes[i].key == axes[j].key) throw InputError("--sweep", axes[i].key, "each key once");
     }
   }
-  std::error_code ec;
-  if (fs::exists(dir) && !fs::is_empty(dir, ec)) {
-    throw InputError("--out", dir, "a new or empty folder (it holds files already)");
-  }
-  CaseList list;
-  list.dir = dir;
-  list.tool = tool;
-  list.base_config = fs::absolute(config_path).lexically_normal().string();
-  list.axes = axes;
   // the base case's airfoil, made absolute (the case folders are elsewhere)
   std::vector<std::pair<std::string, std::string>> fixed;
   {
@@ -157,7 +179,43 @@ CaseList make_cases(const std::string& config_path, const std::vector<SweepAxis>
   if (total > 100000) {
     throw InputError("--sweep", std::to_string(total) + " cases", "at most 100000 cases");
   }
-  const int width = std::max(3, static_cast<int>(std::to_string(total).size()));
+  std::vector<std::vector<std::string>> values;
+  std::vector<std::string> texts;
+  for (std::size_t n = 0; n < total; ++n) {
+    std::vector<std::pair<std::string, std::string>> kv = fixed;
+    std::size_t rest = n;
+    std::vector<std::size_t> pick(axes.size());
+    for (std::size_t i = axes.size(); i-- > 0;) {  // the last axis varies fastest
+      pick[i] = rest % axes[i].values.size();
+      rest /= axes[i].values.size();
+    }
+    std::vector<std::string> v;
+    for (std::size_t i = 0; i < axes.size(); ++i) {
+      v.push_back(axes[i].values[pick[i]]);
+      kv.emplace_back(axes[i].key, v.back());
+    }
+    values.push_back(v);
+    texts.push_back(config_with(config_path, kv));
+  }
+  return make_case_list(fs::absolute(config_path).lexically_normal().string(), axes, values, texts,
+                        tool, dir);
+}
+
+CaseList make_case_list(const std::string& base_config, const std::vector<SweepAxis>& axes,
+                        const std::vector<std::vector<std::string>>& values,
+                        const std::vector<std::string>& configs, const std::string& tool,
+                        const std::string& dir) {
+  check_tool(tool);
+  std::error_code ec;
+  if (fs::exists(dir) && !fs::is_empty(dir, ec)) {
+    throw InputError("--out", dir, "a new or empty folder (it holds files already)");
+  }
+  CaseList list;
+  list.dir = dir;
+  list.tool = tool;
+  list.base_config = base_config;
+  list.axes = axes;
+  const std::size_t total = configs.size();
   const fs::path staging = fs::path(dir).string() + ".making-" + std::to_string(::getpid());
   fs::remove_all(staging, ec);
   fs::create_directories(staging);
@@ -170,23 +228,8 @@ CaseList make_cases(const std::string& config_path, const std::vector<SweepAxis>
     nlohmann::json jcases = nlohmann::json::array();
     for (std::size_t n = 0; n < total; ++n) {
       CaseEntry e;
-      std::string num = std::to_string(n + 1);
-      e.id = "case-" +
-             std::string(static_cast<std::size_t>(width) -
-                             std::min(num.size(), static_cast<std::size_t>(width)),
-                         '0') +
-             num;
-      std::vector<std::pair<std::string, std::string>> kv = fixed;
-      std::size_t rest = n;
-      std::vector<std::size_t> pick(axes.size());
-      for (std::size_t i = axes.size(); i-- > 0;) {  // the last axis varies fastest
-        pick[i] = rest % axes[i].values.size();
-        rest /= axes[i].values.size();
-      }
-      for (std::size_t i = 0; i < axes.size(); ++i) {
-        e.values.push_back(axes[i].values[pick[i]]);
-        kv.emplace_back(axes[i].key, e.values.back());
-      }
+      e.id = case_id(n, total);
+      e.values = values.at(n);
       const fs::path cdir = staging / e.id;
       fs::create_directories(cdir);
       const std::string cfg = (cdir / "config.yaml").string();
@@ -196,7 +239,7 @@ CaseList make_cases(const std::string& config_path, const std::vector<SweepAxis>
            << "\n";
         for (std::size_t i = 0; i < axes.size(); ++i)
           os << "#   " << axes[i].key << " = " << e.values[i] << "\n";
-        os << config_with(config_path, kv);
+        os << configs[n];
       }
       try {
         Case c = load_case(cfg);
@@ -210,12 +253,10 @@ CaseList make_cases(const std::string& config_path, const std::vector<SweepAxis>
         const std::string from = staging.string(), to = fs::path(dir).string();
         for (auto p = what.find(from); p != std::string::npos; p = what.find(from, p + to.size()))
           what.replace(p, from.size(), to);
-        throw InputError(e.id + " (" + [&] {
-          std::string s;
-          for (std::size_t i = 0; i < axes.size(); ++i)
-            s += (i ? ", " : "") + axes[i].key + " = " + e.values[i];
-          return s;
-        }() + "): " + what);
+        std::string where;
+        for (std::size_t i = 0; i < axes.size(); ++i)
+          where += (i ? ", " : "") + axes[i].key + " = " + e.values[i];
+        throw InputError(e.id + " (" + where + "): " + what);
       }
       jcases.push_back({{"id", e.id}, {"values", e.values}});
       list.cases.push_back(e);
@@ -226,8 +267,8 @@ CaseList make_cases(const std::string& config_path, const std::vector<SweepAxis>
     write_cases_csv(list);
     list.dir = dir;
     if (fs::exists(dir)) fs::remove(dir);  // empty (checked above)
-    fs::create_directories(fs::path(dir).parent_path().empty() ? fs::path(".")
-                                                               : fs::path(dir).parent_path());
+    const fs::path parent = fs::path(dir).parent_path();
+    if (!parent.empty()) fs::create_directories(parent);
     fs::rename(staging, dir);
   } catch (...) {
     fs::remove_all(staging, ec);

@@ -56,9 +56,18 @@ SweepAxis parse_sweep(const std::string& text);
 /// The base config's YAML with `key = value` pairs written in (the rules above), as text.
 std::string config_with(const std::string& config_path,
                         const std::vector<std::pair<std::string, std::string>>& values);
+/// The same from YAML text (`name` for messages).
+std::string yaml_with(const std::string& yaml, const std::string& name,
+                      const std::vector<std::pair<std::string, std::string>>& values);
 /// Writes the case list into `dir` (which must not exist, or be empty): see above.
 CaseList make_cases(const std::string& config_path, const std::vector<SweepAxis>& axes,
                     const std::string& tool, const std::string& dir);
+/// A case list of given full configs (one per case, with its values of the axes), e.g. the best
+/// designs of a search: written, checked and laid out as make_cases does.
+CaseList make_case_list(const std::string& base_config, const std::vector<SweepAxis>& axes,
+                        const std::vector<std::vector<std::string>>& values,
+                        const std::vector<std::string>& configs, const std::string& tool,
+                        const std::string& dir);
 /// Reads DIR/cases.json and each case's status.json (InputError naming DIR if it is no case list).
 CaseList read_cases(const std::string& dir);
 /// Rewrites DIR/cases.csv from the list's statuses (atomically: a temporary file renamed).

@@ -77,3 +77,8 @@ add_test(NAME tools.cases.slurm
                  ${CMAKE_CURRENT_BINARY_DIR}/slurm)
 set_tests_properties(tools.cases.slurm PROPERTIES LABELS "verification;tools;slurm" TIMEOUT 300
                      RUN_SERIAL TRUE)
+add_test(NAME tools.optimize.verify_top
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/verify_top.sh $<TARGET_FILE:vawt-optimize>
+                 ${PROJECT_SOURCE_DIR}/configs/optimize-17m.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/verify-top)
+set_tests_properties(tools.optimize.verify_top PROPERTIES LABELS "verification;tools" TIMEOUT 300)

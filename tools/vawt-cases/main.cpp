@@ -7,26 +7,11 @@
 //   vawt-cases list DIR [--pending]      the case ids, one a line
 //   vawt-cases slurm DIR [--partition P] [--time T] [--cpus-per-task N] [--max-parallel N]
 //   vawt-cases gather DIR [--plot]       DIR/results.csv (and the sweep's curves)
-#include <unistd.h>
-
-#include <filesystem>
 #include <iostream>
 
 #include "cli_main.hpp"
 #include "drivers/cases.hpp"
 #include "io/cases.hpp"
-
-namespace {
-
-/// The folder of this executable (the other tools are beside it).
-std::string bin_dir(const char* argv0) {
-  std::error_code ec;
-  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) return self.parent_path().string();
-  return std::filesystem::absolute(argv0).parent_path().string();
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   using namespace vawt;
@@ -64,7 +49,7 @@ int main(int argc, char** argv) {
   cli::parse(app, argc, argv, "vawt-cases");
 
   return cli::guarded("vawt-cases", [&] {
-    const std::string bin = bin_dir(argv[0]);
+    const std::string bin = drivers::executable_dir();
     if (*make) {
       std::vector<io::SweepAxis> axes;
       for (const auto& s : sweeps)

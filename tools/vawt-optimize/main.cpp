@@ -1,21 +1,24 @@
 // vawt-optimize: NLopt searches of blade and rotor designs that keep the frequencies clear of the
 // rotor harmonics (config section "optimize"), with the best design written as a config.
 //   vawt-optimize CONFIG --out DIR [--algorithm GLOBAL+LOCAL] [--max-evals N] [--seed S]
-//                 [--verify] [--data-dir DIR] [--plot] [--quiet]
+//                 [--verify] [--verify-top K] [--data-dir DIR] [--plot] [--quiet]
 // Exit status: 0 a feasible design, 4 none feasible (the least-violating one is written),
 // 2 bad input, 3 numerical failure, 130 interrupted (what was found is written).
 #include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <sstream>
 
 #include "cli_main.hpp"
 #include "core/units.hpp"
+#include "drivers/cases.hpp"
 #include "drivers/optimize_study.hpp"
 #include "drivers/setup.hpp"
+#include "drivers/verify_top.hpp"
 #include "io/config.hpp"
 
 namespace {
@@ -37,6 +40,7 @@ int main(int argc, char** argv) {
   std::string config, out_dir, data_dir;
   io::Overrides o;
   bool verify = false, plot = false, quiet = false;
+  int verify_top = 0;
   app.add_option("config", config, "case config with an optimize section (YAML)")->required();
   app.add_option("--out", out_dir, "output directory")->required();
   app.add_option("--algorithm", o.algorithm,
@@ -44,6 +48,9 @@ int main(int argc, char** argv) {
   app.add_option("--max-evals", o.max_evals, "evaluation budget");
   app.add_option("--seed", o.seed, "seed of the stochastic global algorithms");
   app.add_flag("--verify", verify, "run the aeroelastic transient on the best design");
+  app.add_option("--verify-top", verify_top,
+                 "the K best distinct feasible designs as a case list (DIR/verify-top), verified "
+                 "by the aeroelastic transient");
   app.add_option("--data-dir", data_dir, "folder searched for airfoil tables");
   app.add_flag("--plot", plot, "the best design's Campbell diagram (gnuplot)");
   app.add_flag("--quiet", quiet, "no progress lines, no summary on stdout");
@@ -60,6 +67,22 @@ int main(int argc, char** argv) {
       }
       (void)drivers::aero_params(ds.config.base);  // its airfoil table, before the search
     }
+    const std::string top_dir = out_dir + "/verify-top";
+    if (verify_top != 0) {
+      if (verify_top < 0) {
+        throw core::InputError("--verify-top", std::to_string(verify_top),
+                               "a number of designs >= 1");
+      }
+      if (!ds.config.base.aero.present) {
+        throw core::InputError("--verify-top", config, "a config with an aero section");
+      }
+      (void)drivers::aero_params(ds.config.base);
+      std::error_code ec;
+      if (std::filesystem::exists(top_dir) && !std::filesystem::is_empty(top_dir, ec)) {
+        throw core::InputError("--verify-top", top_dir,
+                               "no case list there yet (remove the previous one)");
+      }
+    }
     io::Staging out(out_dir);
     io::Staging modal_out(out_dir + "/best-modal");
     std::signal(SIGINT, on_sigint);
@@ -72,6 +95,23 @@ int main(int argc, char** argv) {
     drivers::write_optimize_study(ds, r, vr, out, modal_out, plot, std::cerr);
     out.commit();
     modal_out.commit();
+    if (verify_top > 0 && !r.stopped) {
+      const std::vector<int> top = drivers::top_designs(r, p, verify_top);
+      if (top.empty()) {
+        std::cerr << "vawt-optimize: --verify-top: no feasible design to verify\n";
+      } else {
+        io::CaseList l = drivers::verify_top_cases(ds, r, top, top_dir);
+        std::ostringstream run_log;
+        const int failed =
+            drivers::run_all(l, {drivers::executable_dir(), 1}, quiet ? run_log : std::cerr);
+        drivers::gather(l, false, std::cerr);
+        if (!quiet) {
+          std::cout << "vawt-optimize: verify-top: " << top.size() << " designs x "
+                    << l.axes[1].values.size() << " wind speeds in " << top_dir << " (results.csv)"
+                    << (failed ? ", " + std::to_string(failed) + " failed" : "") << "\n";
+        }
+      }
+    }
     if (!quiet) {
       std::cout << "vawt-optimize: " << r.history.size() << " evaluations in "
                 << core::format_number(r.seconds) << " s; best (evaluation " << r.best + 1
