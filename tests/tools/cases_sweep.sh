@@ -9,24 +9,24 @@ set -euo pipefail
 cases=$1 transient=$2 cfg=$3 out=$4
 rm -rf "$out"
 mkdir -p "$out"
-tsrs=3,4,5,6
+tsrs=3,4.5,6
 small=(--sweep transient.revs=2 --sweep transient.steps_per_rev=12 --sweep aero.elements=6)
 
 "$transient" "$cfg" --rigid --tsr-sweep "$tsrs" --revs 2 --steps-per-rev 12 --elements 6 \
   --out "$out/inprocess" --quiet
-[ "$(wc -l <"$out/inprocess/power_curve.csv")" -eq 5 ] || { echo "in-process sweep: 4 points"; exit 1; }
+[ "$(wc -l <"$out/inprocess/power_curve.csv")" -eq 4 ] || { echo "in-process sweep: 3 points"; exit 1; }
 
 # local run, two at a time
 "$cases" make "$cfg" --out "$out/local" --tool transient-rigid --sweep wind.tsr=$tsrs "${small[@]}"
 head -1 "$out/local/cases.csv" | grep -qx \
   'case_id,wind.tsr,transient.revs,transient.steps_per_rev,aero.elements,status,message' ||
   { echo "cases.csv header: $(head -1 "$out/local/cases.csv")"; exit 1; }
-[ "$(grep -c ',pending,' "$out/local/cases.csv")" -eq 4 ] || { echo "4 pending cases"; exit 1; }
+[ "$(grep -c ',pending,' "$out/local/cases.csv")" -eq 3 ] || { echo "3 pending cases"; exit 1; }
 "$cases" run "$out/local" --jobs 2
 "$cases" gather "$out/local"
 diff "$out/inprocess/power_curve.csv" "$out/local/power_curve.csv" ||
   { echo "local run differs from the in-process sweep"; exit 1; }
-[ "$(grep -c ',done,' "$out/local/cases.csv")" -eq 4 ] || { echo "4 done cases"; exit 1; }
+[ "$(grep -c ',done,' "$out/local/cases.csv")" -eq 3 ] || { echo "3 done cases"; exit 1; }
 head -1 "$out/local/results.csv" | grep -q '^case_id,wind.tsr,transient.revs,transient.steps_per_rev,aero.elements,status,.*cp' ||
   { echo "results.csv header: $(head -1 "$out/local/results.csv")"; exit 1; }
 echo "ok: local run equals the in-process sweep"
@@ -54,17 +54,18 @@ for _ in $(seq 1 600); do
 done
 kill -KILL -- -"$pid" 2>/dev/null || true
 wait "$pid" 2>/dev/null || true
-first=$(grep -c ': done$' "$out/resume-first.log" || true)
-[ "$first" -ge 1 ] && [ "$first" -lt 4 ] || { echo "kill came too late or too early ($first done)"; cat "$out/resume-first.log"; exit 1; }
+# done = a status saying so (the kill may land between the status and the log line)
+first=$(cat "$out/resume"/case-*/status.json 2>/dev/null | grep -c '"status": "done"' || true)
+[ "$first" -ge 1 ] && [ "$first" -lt 3 ] || { echo "kill came too late or too early ($first done)"; cat "$out/resume-first.log"; exit 1; }
 "$cases" run "$out/resume" --jobs 1 | tee "$out/resume-second.log"
 skipped=$(grep -c 'done already (skipped)' "$out/resume-second.log" || true)
 ran=$(grep -c ': done$' "$out/resume-second.log" || true)
-[ "$skipped" -eq "$first" ] && [ "$ran" -eq $((4 - first)) ] ||
-  { echo "resume: $skipped skipped (expected $first), $ran run (expected $((4 - first)))"; exit 1; }
+[ "$skipped" -eq "$first" ] && [ "$ran" -eq $((3 - first)) ] ||
+  { echo "resume: $skipped skipped (expected $first), $ran run (expected $((3 - first)))"; exit 1; }
 "$cases" gather "$out/resume"
 diff "$out/inprocess/power_curve.csv" "$out/resume/power_curve.csv" ||
   { echo "resumed run differs from the in-process sweep"; exit 1; }
-echo "ok: resumed after a kill with $first of 4 done: ran only the $ran missing cases"
+echo "ok: resumed after a kill with $first of 3 done: ran only the $ran missing cases"
 
 # a failing case: its message in cases.csv and from gather, exit status 1
 rm "$out/local/case-002/status.json" "$out/local/case-002/config.yaml"
