@@ -24,13 +24,25 @@ section::SectionProperties BeamModel::section_at(double s) const {
 
 namespace {
 
-/// Node arc lengths: nodes on every breakpoint of the path when the mesh is fine enough, elements
-/// shared among the smooth pieces in proportion to their length (largest remainder).
-std::vector<double> make_mesh(const geometry::BladePath& path, int n) {
+/// Node arc lengths: nodes on every breakpoint of the path and every step change of the sections
+/// when the mesh is fine enough, elements shared among the smooth pieces in proportion to their
+/// length (largest remainder).
+std::vector<double> make_mesh(const geometry::BladePath& path,
+                              const section::SectionTable& sections, int n) {
   std::vector<double> cuts{0.0};
   for (double b : path.breakpoints())
     cuts.push_back(b);
+  for (double st : sections.steps())
+    cuts.push_back(st * path.length());
   cuts.push_back(path.length());
+  std::sort(cuts.begin(), cuts.end());
+  // one cut for a step on a breakpoint; none inside the first or last 1e-9 of the blade
+  std::vector<double> unique{0.0};
+  for (double c : cuts) {
+    if (c - unique.back() > 1e-9 * path.length()) unique.push_back(c);
+  }
+  if (path.length() - unique.back() <= 1e-9 * path.length()) unique.back() = path.length();
+  cuts = unique;
   const auto pieces = static_cast<int>(cuts.size()) - 1;
   std::vector<int> count(static_cast<std::size_t>(pieces), 0);
   if (n >= 2 * pieces) {
@@ -288,7 +300,7 @@ BeamModel build_beam_model(geometry::BladePathPtr path, section::SectionTable se
   model.path = std::move(path);
   model.sections = std::move(sections);
   model.options = options;
-  model.s_node = make_mesh(*model.path, options.elements);
+  model.s_node = make_mesh(*model.path, model.sections, options.elements);
   for (double s : model.s_node)
     model.node_point.push_back(model.path->at(s));
 

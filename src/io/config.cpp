@@ -209,7 +209,7 @@ section::DirectSpec read_direct(const Node& s) {
 
 section::SectionSpec read_section_spec(const Node& s) {
   const std::string type = s.choice_or("type", "", {"naca_shell", "direct"});
-  std::vector<std::string> keys{"type", "overrides", "s_over_length", "stiffness_axis"};
+  std::vector<std::string> keys{"type", "overrides", "s_over_length", "z_m", "stiffness_axis"};
   if (type == "naca_shell") {
     keys.insert(keys.end(),
                 {"chord_m", "thickness_ratio", "wall_thickness_m", "spar", "webs", "material",
@@ -279,10 +279,32 @@ std::vector<section::SectionSpec> read_sections(const Node& s) {
   s.expect_keys({"stations"});
   std::vector<section::SectionSpec> st;
   for (const Node& n : s.child("stations").elements()) {
-    const double s_over_l = n.number("s_over_length", "the station position s/l in [0, 1]");
-    section::SectionSpec spec = read_section_spec(n);
-    spec.s_over_l = s_over_l;
-    st.push_back(std::move(spec));
+    // the position: s/l along the blade from the top hub, or the height above the bottom hub
+    if (n.has("s_over_length") == n.has("z_m")) {
+      throw InputError(n.path(), n.has("z_m") ? "both s_over_length and z_m" : "no position",
+                       "one of s_over_length (s/l in [0, 1]) and z_m (height in m)");
+    }
+    double s_over_l = 0.0;
+    std::optional<double> z;
+    if (n.has("z_m")) {
+      z = n.number("z_m", "the station height above the bottom hub in m");
+    } else {
+      s_over_l = n.number("s_over_length", "the station position s/l in [0, 1]");
+    }
+    auto place = [&](section::SectionSpec spec) {
+      spec.s_over_l = s_over_l;
+      spec.z = z;
+      st.push_back(std::move(spec));
+    };
+    if (n.has("above") || n.has("below")) {
+      // a step change: the section above (toward the top hub, smaller s) first
+      n.expect_keys({"s_over_length", "z_m", "above", "below"});
+      place(read_section_spec(n.child("above")));
+      place(read_section_spec(n.child("below")));
+      n.finish();
+    } else {
+      place(read_section_spec(n));
+    }
   }
   s.finish();
   return st;
@@ -826,12 +848,13 @@ std::string resolve_airfoil(const Case& c) {
 void build_sections(Case& c) {
   std::vector<section::SectionTable::Station> st;
   nlohmann::json info = c.section_stations ? nlohmann::json::array() : nlohmann::json();
-  for (const section::SectionSpec& spec : c.section_specs) {
+  for (const section::SectionSpec& spec : section::placed(c.section_specs, *c.path)) {
     const section::BuiltSection b = section::build_section(spec);
     st.push_back({spec.s_over_l, b.props});
     nlohmann::json one = section_summary(spec, b);
     if (info.is_array()) {
       one["s_over_length"] = spec.s_over_l;
+      if (spec.z) one["z_m"] = *spec.z;
       info.push_back(one);
     } else {
       info = one;

@@ -65,8 +65,7 @@ Problem::Problem(ProblemSettings settings, Design base_design, std::string name)
   // a web outside the section, ...): core::InputError naming the station's key otherwise.
   for (std::size_t i = 0; i < combinations().size(); ++i) {
     const Design d = design(start(), static_cast<int>(i));
-    (void)geometry::make_path(d.path);
-    (void)section::build_sections(d.sections);
+    (void)section::build_sections(d.sections, *geometry::make_path(d.path));
   }
 }
 
@@ -159,7 +158,7 @@ Evaluation Problem::evaluate(const std::vector<double>& x, int combination) cons
     const Design c = design(x, combination);
     const geometry::BladePathPtr path = geometry::make_path(c.path);
     const beam::BeamModel model =
-        beam::build_beam_model(path, section::build_sections(c.sections), c.beam);
+        beam::build_beam_model(path, section::build_sections(c.sections, *path), c.beam);
     e.mass = c.blades * model.blade_mass;
     e.swept_area = path->swept_area();
     const auto [lo, hi] = band(c.rotor_speed_rpm);

@@ -43,9 +43,12 @@ void validate(const SectionProperties& p, const std::string& where) {
 SectionTable::SectionTable(std::vector<Station> stations) : stations_(std::move(stations)) {
   if (stations_.empty()) throw InputError("section", "", "at least one section station");
   for (std::size_t i = 1; i < stations_.size(); ++i) {
-    if (!(stations_[i].s_over_l > stations_[i - 1].s_over_l)) {
+    const bool step = stations_[i].s_over_l == stations_[i - 1].s_over_l &&
+                      (i < 2 || stations_[i - 2].s_over_l < stations_[i].s_over_l);
+    if (!(stations_[i].s_over_l > stations_[i - 1].s_over_l) && !step) {
       throw InputError("section.stations[" + std::to_string(i) + "].s_over_length",
-                       format_number(stations_[i].s_over_l), "stations strictly ascending in s/l");
+                       format_number(stations_[i].s_over_l),
+                       "stations ascending in s/l (two at one place only for a step change)");
     }
   }
   if (stations_.size() > 1 &&
@@ -55,6 +58,14 @@ SectionTable::SectionTable(std::vector<Station> stations) : stations_(std::move(
                          format_number(stations_.back().s_over_l),
                      "stations that cover the whole blade, s/l from 0 to 1");
   }
+}
+
+std::vector<double> SectionTable::steps() const {
+  std::vector<double> out;
+  for (std::size_t i = 1; i < stations_.size(); ++i) {
+    if (stations_[i].s_over_l == stations_[i - 1].s_over_l) out.push_back(stations_[i].s_over_l);
+  }
+  return out;
 }
 
 SectionProperties SectionTable::at(double s_over_l) const {

@@ -54,7 +54,9 @@ struct SectionProperties {
 void validate(const SectionProperties& p, const std::string& where);
 
 /// Linear interpolation of SectionProperties between stations given in s/l (arc length over blade
-/// length), ascending, covering [0, 1]. One station means a uniform blade.
+/// length), ascending, covering [0, 1]. One station means a uniform blade. Two consecutive
+/// stations at the same s/l are a step change: the first holds on the side of smaller s (toward
+/// the top hub), the second beyond it.
 class SectionTable {
  public:
   struct Station {
@@ -68,6 +70,8 @@ class SectionTable {
   const std::vector<Station>& stations() const { return stations_; }
   /// True if all stations are identical (uniform blade).
   bool uniform() const { return stations_.size() == 1; }
+  /// The s/l of every step change (ascending), where a mesh needs a node.
+  std::vector<double> steps() const;
 
  private:
   std::vector<Station> stations_;

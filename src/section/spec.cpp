@@ -1,5 +1,7 @@
 #include "section/spec.hpp"
 
+#include <algorithm>
+
 #include "core/error.hpp"
 
 namespace vawt::section {
@@ -59,9 +61,44 @@ BuiltSection build_section(const SectionSpec& spec) {
   return out;
 }
 
-SectionTable build_sections(const std::vector<SectionSpec>& specs) {
+std::vector<SectionSpec> placed(std::vector<SectionSpec> specs, const geometry::BladePath& path) {
+  const double L = path.length();
+  const double z_top = path.at(0.0).z;
+  const double z_bottom = path.at(L).z;
+  for (SectionSpec& s : specs) {
+    if (!s.z) continue;
+    const double z = *s.z;
+    const double tol = 1e-9 * std::abs(z_top - z_bottom);  // a height written to ~10 digits
+    if (!(z >= std::min(z_top, z_bottom) - tol && z <= std::max(z_top, z_bottom) + tol)) {
+      throw core::InputError(s.where + ".z_m", core::format_number(z),
+                             "a height on the blade, from " + core::format_number(z_bottom) +
+                                 " to " + core::format_number(z_top) + " m");
+    }
+    // z(s) is monotonic: bisection to round-off
+    double lo = 0.0, hi = L;
+    const double sign = z_top > z_bottom ? 1.0 : -1.0;
+    for (int it = 0; it < 200 && hi - lo > 1e-15 * L; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      if (sign * (path.at(mid).z - z) > 0.0) {
+        lo = mid;
+      } else {
+        hi = mid;
+      }
+    }
+    s.s_over_l = std::clamp(0.5 * (lo + hi) / L, 0.0, 1.0);
+    if (s.s_over_l < 1e-9) s.s_over_l = 0.0;  // on a hub: exactly the table's end
+    if (s.s_over_l > 1.0 - 1e-9) s.s_over_l = 1.0;
+  }
+  std::stable_sort(specs.begin(), specs.end(), [](const SectionSpec& a, const SectionSpec& b) {
+    return a.s_over_l < b.s_over_l;
+  });
+  return specs;
+}
+
+SectionTable build_sections(const std::vector<SectionSpec>& specs,
+                            const geometry::BladePath& path) {
   std::vector<SectionTable::Station> st;
-  for (const SectionSpec& s : specs)
+  for (const SectionSpec& s : placed(specs, path))
     st.push_back({s.s_over_l, build_section(s).props});
   return SectionTable(std::move(st));
 }

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/blade_path.hpp"
 #include "section/properties.hpp"
 #include "section/thin_walled.hpp"
 
@@ -63,8 +64,10 @@ struct SectionSpec {
   NacaShellSpec shell;  ///< kNacaShell
   DirectSpec direct;    ///< kDirect
   PropertyOverrides overrides;
-  double s_over_l = 0.0;  ///< station position (one station: a uniform blade) [-]
-  std::string where;      ///< key path for messages, e.g. "section.stations[1]"
+  double s_over_l = 0.0;    ///< station position (one station: a uniform blade) [-]
+  std::optional<double> z;  ///< or its height above the bottom hub [m] (then s_over_l follows from
+                            ///< the blade path, section::build_sections)
+  std::string where;        ///< key path for messages, e.g. "section.stations[1]"
 };
 
 /// One station's constants, with the shell's wall analysis for summaries.
@@ -75,7 +78,11 @@ struct BuiltSection {
 };
 /// Builds one station (core::InputError naming spec.where for bad input).
 BuiltSection build_section(const SectionSpec& spec);
-/// The table of all stations.
-SectionTable build_sections(const std::vector<SectionSpec>& specs);
+/// The station positions s/l on `path`: a station given by its height z is placed where the path
+/// is at that height (paths are monotonic in z); core::InputError naming `where`.z_m outside the
+/// blade. Sorted by s/l (stably: the two halves of a step keep their order).
+std::vector<SectionSpec> placed(std::vector<SectionSpec> specs, const geometry::BladePath& path);
+/// The table of all stations, placed on the path.
+SectionTable build_sections(const std::vector<SectionSpec>& specs, const geometry::BladePath& path);
 
 }  // namespace vawt::section
