@@ -108,6 +108,17 @@ bool parse_row(const std::string& line, Row& r) {
   return true;
 }
 
+/// A line inside a table that is not a data row: an error naming the file and line (never a row
+/// skipped silently: a typo in one coefficient would shift the whole curve).
+[[noreturn]] void bad_row(const std::string& path, std::size_t i, const std::string& line) {
+  throw InputError(path + ":" + std::to_string(i + 1), line,
+                   "a data row of 3 or 4 numbers: alpha_deg, CL, CD[, CM]");
+}
+
+bool blank(const std::string& l) {
+  return l.find_first_not_of(" \t") == std::string::npos;
+}
+
 std::vector<std::string> read_lines(const std::string& path) {
   std::ifstream is(path);
   if (!is) throw InputError(path, "", "a readable airfoil table file");
@@ -124,6 +135,7 @@ AirfoilTable read_cactus(const std::string& path, const std::vector<std::string>
   std::vector<AirfoilTable::Block> blocks;
   std::string title = path;
   double re = -1.0;
+  bool in_table = false;  ///< inside a block's rows
   std::vector<Row> rows;
   auto flush = [&] {
     if (re > 0.0) blocks.push_back(make_block(path, re, rows));
@@ -134,16 +146,30 @@ AirfoilTable read_cactus(const std::string& path, const std::vector<std::string>
     if (l.rfind("Title:", 0) == 0) title = l.substr(6);
     if (l.rfind("Reynolds Number:", 0) == 0) {
       flush();
+      in_table = false;
       re = std::strtod(l.c_str() + 16, nullptr);
       if (!(re > 0.0)) {
         throw InputError(path + ":" + std::to_string(i + 1), l, "a positive Reynolds number");
       }
       continue;
     }
+    // A table runs from its "AOA" header (or its first row) to the next blank line: every line
+    // in it must be a data row.
+    if (re > 0.0 && !in_table && l.rfind("AOA", 0) == 0) {
+      in_table = true;
+      continue;
+    }
+    if (blank(l)) {
+      in_table = false;
+      continue;
+    }
     Row r;
     if (re > 0.0 && parse_row(l, r)) {
       r.line = static_cast<int>(i + 1);
       rows.push_back(r);
+      in_table = true;
+    } else if (in_table) {
+      bad_row(path, i, l);
     }
   }
   flush();
@@ -180,10 +206,11 @@ AirfoilTable read_aerodyn(const std::string& path, const std::vector<std::string
       for (std::size_t k = j + 1; k < lines.size() && static_cast<double>(rows.size()) < nalf;
            ++k) {
         Row r;
-        if (parse_row(lines[k], r)) {
-          r.line = static_cast<int>(k + 1);
-          rows.push_back(r);
-        }
+        const std::string& l = lines[k];
+        if (blank(l) || l.find_first_not_of(" \t") == l.find('!')) continue;  // comments
+        if (!parse_row(l, r)) bad_row(path, k, l);
+        r.line = static_cast<int>(k + 1);
+        rows.push_back(r);
       }
       blocks.push_back(make_block(path, re_m * 1e6, rows));
       i = j;
@@ -198,6 +225,8 @@ AirfoilTable read_aerodyn(const std::string& path, const std::vector<std::string
       if (re_m > 0.0 && parse_row(lines[i], r)) {
         r.line = static_cast<int>(i + 1);
         rows.push_back(r);
+      } else if (!rows.empty() && !blank(lines[i])) {
+        bad_row(path, i, lines[i]);  // the rows run to the end of the file
       }
     }
     if (!(re_m > 0.0)) throw InputError(path + ": no 'Reynolds numbers in millions' line");

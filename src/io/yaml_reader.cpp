@@ -2,6 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
 
 #include "core/error.hpp"
 
@@ -15,23 +20,125 @@ Node::Node(YAML::Node node, std::string path, std::shared_ptr<const std::string>
       file_(std::move(file)),
       used_(std::make_shared<std::set<std::string>>()) {}
 
-Node Node::load_file(const std::string& path) {
-  try {
-    YAML::Node n = YAML::LoadFile(path);
-    if (!n.IsMap()) throw InputError(path + ": the config must be a YAML map of sections");
-    return Node(n, "", std::make_shared<const std::string>(path));
-  } catch (const YAML::BadFile&) {
-    throw InputError(path, "", "a readable YAML config file");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(path + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) +
-                     ": " + e.msg);
+namespace {
+
+/// The largest config read [bytes]: shipped configs are a few kB; anything this large is not a
+/// config (a data file or a binary given by mistake) and is refused before it is parsed.
+constexpr std::uintmax_t kMaxConfigBytes = 16u << 20;
+
+/// "file:line" for messages, line 1-based.
+std::string at_line(const std::string& file, std::size_t line) {
+  return file + ":" + std::to_string(line);
+}
+
+/// Checks that `text` is UTF-8 (the JSON summaries and every message are); InputError naming the
+/// file, the line and the first bad byte (in hex: the byte itself is not printable).
+void check_utf8(const std::string& text, const std::string& file) {
+  std::size_t line = 1, i = 0;
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  while (i < text.size()) {
+    const unsigned char c = byte(i);
+    std::size_t len = 0;
+    unsigned min = 0;
+    if (c < 0x80) {
+      if (c == '\n') ++line;
+      ++i;
+      continue;
+    }
+    if ((c & 0xE0) == 0xC0) {
+      len = 2;
+      min = 0x80;
+    } else if ((c & 0xF0) == 0xE0) {
+      len = 3;
+      min = 0x800;
+    } else if ((c & 0xF8) == 0xF0) {
+      len = 4;
+      min = 0x10000;
+    }
+    bool ok = len > 0 && i + len <= text.size();
+    unsigned cp = len == 2 ? (c & 0x1Fu) : len == 3 ? (c & 0x0Fu) : (c & 0x07u);
+    for (std::size_t k = 1; ok && k < len; ++k) {
+      ok = (byte(i + k) & 0xC0) == 0x80;
+      cp = (cp << 6) | (byte(i + k) & 0x3Fu);
+    }
+    ok = ok && cp >= min && cp <= 0x10FFFF && !(cp >= 0xD800 && cp <= 0xDFFF);
+    if (!ok) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", c);
+      throw InputError(at_line(file, line) + ": byte " + hex +
+                       " is not UTF-8; expected a UTF-8 text file (save it as UTF-8)");
+    }
+    i += len;
   }
 }
 
+/// Every map key a scalar, and no key twice in one map (yaml-cpp would keep the first silently):
+/// InputError naming both lines.
+void check_keys(const YAML::Node& n, const std::string& file, const std::string& path) {
+  if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i)
+      check_keys(n[i], file, path + "[" + std::to_string(i) + "]");
+    return;
+  }
+  if (!n.IsMap()) return;
+  std::map<std::string, int> seen;  // key -> its line (1-based)
+  for (const auto& kv : n) {
+    const int line = kv.first.Mark().line + 1;
+    if (!kv.first.IsScalar()) {
+      throw InputError(at_line(file, static_cast<std::size_t>(line)) + ": " +
+                       (path.empty() ? "" : path + ": ") +
+                       "a key that is a list or map; expected a plain key name");
+    }
+    const std::string k = kv.first.Scalar();
+    const std::string kp = path.empty() ? k : path + "." + k;
+    const auto [it, fresh] = seen.emplace(k, line);
+    if (!fresh) {
+      throw InputError(file + ": " + kp + ": given twice (lines " + std::to_string(it->second) +
+                       " and " + std::to_string(line) + "); expected each key once");
+    }
+    check_keys(kv.second, file, kp);
+  }
+}
+
+/// The whole file as text: InputError naming the path for a missing file, a directory, an
+/// unreadable file or one too large to be a config.
+std::string read_text(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (!fs::exists(st)) throw InputError(path, "", "an existing YAML config file (no such file)");
+  if (fs::is_directory(st)) {
+    throw InputError(path, "a directory", "a YAML config file (give the file inside it)");
+  }
+  if (fs::is_regular_file(st) && fs::file_size(path, ec) > kMaxConfigBytes) {
+    throw InputError(path, std::to_string(fs::file_size(path, ec)) + " bytes",
+                     "a YAML config of at most " + std::to_string(kMaxConfigBytes) + " bytes");
+  }
+  std::ifstream is(path, std::ios::binary);
+  if (!is) throw InputError(path, "", "a readable YAML config file (permission denied?)");
+  std::ostringstream ss;
+  ss << is.rdbuf();
+  if (is.bad()) throw InputError(path, "", "a readable YAML config file (read error)");
+  std::string text = ss.str();
+  if (text.size() > kMaxConfigBytes) {
+    throw InputError(path, "more than " + std::to_string(kMaxConfigBytes) + " bytes",
+                     "a YAML config of at most " + std::to_string(kMaxConfigBytes) + " bytes");
+  }
+  return text;
+}
+
+}  // namespace
+
+Node Node::load_file(const std::string& path) {
+  return load_string(read_text(path), path);
+}
+
 Node Node::load_string(const std::string& text, const std::string& name) {
+  check_utf8(text, name);
   try {
     YAML::Node n = YAML::Load(text);
     if (!n.IsMap()) throw InputError(name + ": the config must be a YAML map of sections");
+    check_keys(n, name, "");
     return Node(n, "", std::make_shared<const std::string>(name));
   } catch (const YAML::ParserException& e) {
     throw InputError(name + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) +
