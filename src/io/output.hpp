@@ -1,9 +1,17 @@
 #pragma once
 /// \file
-/// Writing results so that a failed run leaves nothing behind and a crash never leaves a truncated
-/// file that looks complete: files are written into a hidden staging folder inside the output
-/// directory and moved into place by commit(); a Staging destroyed without commit() removes its
-/// folder.
+/// Writing results so that a failed run leaves nothing behind, a crash never leaves a truncated
+/// file that looks complete, and two runs never mix in one folder.
+///
+/// Staging: files are written into a hidden staging folder inside the output directory and moved
+/// into place by commit(); a Staging destroyed without commit() removes its folder.
+///
+/// Output-folder policy (README "Output folders"): the output directory must be new, empty, or
+/// written by an earlier vawt run, which the manifest `.vawt-run` (one file name per line) marks.
+/// Any other non-empty folder is refused (core::InputError on --out, before anything is
+/// computed: check_output_dir). commit() first removes every file and folder the earlier run's
+/// manifest lists, then moves the new files in and writes the new manifest, so the folder holds
+/// exactly one run's outputs (plus whatever the user put there, which is never touched).
 ///
 /// Usage:
 ///   vawt::io::Staging out("results/sandia");
@@ -20,16 +28,27 @@
 
 namespace vawt::io {
 
+/// The manifest of a folder's outputs (one name per line, after a comment line).
+inline constexpr const char* kManifestName = ".vawt-run";
+
+/// Checks the output-folder policy for `dir` without creating anything: InputError naming
+/// `flag` if it is not a directory, or a non-empty folder that no vawt run wrote.
+void check_output_dir(const std::string& dir, const std::string& flag = "--out");
+
 class Staging {
  public:
   explicit Staging(std::string dir);
+  /// A sub-folder of `parent`'s outputs (e.g. "best-modal"): its files are written straight into
+  /// the parent's staging folder and moved, replaced and listed with the parent's.
+  Staging(Staging& parent, const std::string& subdir);
   ~Staging();
   Staging(const Staging&) = delete;
   Staging& operator=(const Staging&) = delete;
 
   /// Path of a file to write (inside the staging folder); remembered for commit().
   std::string file(const std::string& name);
-  /// Moves every staged file into the output directory (created if needed).
+  /// Replaces the earlier run's outputs (those its manifest lists) by the staged files and writes
+  /// the new manifest. A sub-folder's commit() does nothing: its parent's moves it.
   void commit();
   const std::string& dir() const { return dir_; }
 
@@ -38,9 +57,9 @@ class Staging {
   std::vector<std::string> names_;
   bool created_ = false;  ///< this run created dir_
   bool committed_ = false;
+  bool nested_ = false;  ///< a sub-folder of another Staging
 };
 
-/// CSV with a header row; numbers written with 10 significant digits.
 class CsvWriter {
  public:
   CsvWriter(const std::string& path, const std::vector<std::string>& header);
