@@ -1,9 +1,13 @@
 #include "io/config.hpp"
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
+#include <thread>
 
 #include "core/error.hpp"
 #include "core/units.hpp"
@@ -35,6 +39,18 @@ nlohmann::json to_json(const section::SectionProperties& p) {
 }
 
 namespace {
+
+/// Runs f, giving module errors (which name keys but not the file) the file name.
+template <class F>
+auto with_file(const std::string& file, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    if (msg.rfind(file, 0) == 0) throw;
+    throw InputError(file + ": " + msg);
+  }
+}
 
 // ---------------------------------------------------------------------------------------------
 // geometry
@@ -319,6 +335,10 @@ beam::BeamOptions read_structure(const std::optional<Node>& s) {
   b.mass_offset = s->boolean_or("mass_offset", true);
   b.thesis_inertia44 = s->choice_or("inertia44", "default", {"default", "thesis"}) == "thesis";
   b.gauss_points = s->integer_or("gauss_points", b.gauss_points, "2 to 8 points per element");
+  if (b.gauss_points < 2 || b.gauss_points > 8) {
+    throw InputError(s->path() + ".gauss_points", std::to_string(b.gauss_points),
+                     "2 to 8 Gauss points per element");
+  }
   s->finish();
   return b;
 }
@@ -343,18 +363,6 @@ ModalConfig read_modal(const std::optional<Node>& m) {
   const std::string prefix = m->path();
   validate_modal(c, [&](const std::string& key) { return prefix + "." + key; });
   return c;
-}
-
-/// Runs f, giving module errors (which name keys but not the file) the file name.
-template <class F>
-auto with_file(const std::string& file, F&& f) -> decltype(f()) {
-  try {
-    return f();
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    if (msg.rfind(file, 0) == 0) throw;
-    throw InputError(file + ": " + msg);
-  }
 }
 
 /// An airfoil file: absolute, relative to the config's folder, or relative to the data directory.
@@ -429,6 +437,10 @@ AeroConfig read_aero(const std::optional<Node>& a, const Case& c) {
   p.kinematic_viscosity = a->positive_or("kinematic_viscosity_m2_s", p.kinematic_viscosity,
                                          "a kinematic viscosity in m^2/s (> 0)");
   p.iterations = a->integer_or("iterations", p.iterations, "an integer number of iterations");
+  if (p.iterations < 1 || p.iterations > kMaxIterations) {
+    throw InputError(a->path() + ".iterations", std::to_string(p.iterations),
+                     "1 to " + std::to_string(kMaxIterations) + " Newton iterations per step");
+  }
   a->finish();
   return out;
 }
@@ -443,13 +455,32 @@ WindConfig read_wind(const std::optional<Node>& w) {
     throw InputError(w->path(), std::to_string(given) + " of wind_speed_mps, wind_speed_mph, tsr",
                      "exactly one of them");
   }
-  if (w->has("tsr")) out.tsr = w->positive("tsr", "a tip-speed ratio (> 0)");
+  const std::string tsr_range =
+      "a tip-speed ratio from " + format_number(kMinTsr) + " to " + format_number(kMaxTsr);
+  const std::string mps_range = "a wind speed from " + format_number(kMinWindSpeed) + " to " +
+                                format_number(kMaxWindSpeed) + " m/s";
+  const double per_mph = core::mph_to_mps(1.0);
+  const std::string mph_range = "a wind speed from " + format_number(kMinWindSpeed / per_mph) +
+                                " to " + format_number(kMaxWindSpeed / per_mph) + " mph";
+  const auto in = [](double v, double lo, double hi) { return v >= lo && v <= hi; };
+  if (w->has("tsr")) {
+    out.tsr = w->positive("tsr", tsr_range);
+    if (!in(out.tsr, kMinTsr, kMaxTsr)) {
+      throw InputError(w->path() + ".tsr", format_number(out.tsr), tsr_range);
+    }
+  }
   if (w->has("wind_speed_mps")) {
-    out.wind_speed_mps = w->positive("wind_speed_mps", "a wind speed in m/s (> 0)");
+    out.wind_speed_mps = w->positive("wind_speed_mps", mps_range);
+    if (!in(out.wind_speed_mps, kMinWindSpeed, kMaxWindSpeed)) {
+      throw InputError(w->path() + ".wind_speed_mps", format_number(out.wind_speed_mps), mps_range);
+    }
   }
   if (w->has("wind_speed_mph")) {
-    out.wind_speed_mps =
-        core::mph_to_mps(w->positive("wind_speed_mph", "a wind speed in mph (> 0)"));
+    const double mph = w->positive("wind_speed_mph", mph_range);
+    out.wind_speed_mps = core::mph_to_mps(mph);
+    if (!in(out.wind_speed_mps, kMinWindSpeed, kMaxWindSpeed)) {
+      throw InputError(w->path() + ".wind_speed_mph", format_number(mph), mph_range);
+    }
   }
   w->finish();
   return out;
@@ -484,8 +515,9 @@ TransientConfig read_transient(const std::optional<Node>& t) {
   }
   auto& cs = out.coupling;
   cs.substeps = t->integer_or("substeps", cs.substeps, "structural steps per aerodynamic step");
-  if (cs.substeps < 1) {
-    throw InputError(t->path() + ".substeps", std::to_string(cs.substeps), "at least 1");
+  if (cs.substeps < 1 || cs.substeps > kMaxSubsteps) {
+    throw InputError(t->path() + ".substeps", std::to_string(cs.substeps),
+                     "1 to " + std::to_string(kMaxSubsteps) + " substeps");
   }
   cs.damping_ratio = t->non_negative_or("damping_ratio", cs.damping_ratio, "a ratio >= 0");
   out.damping_mode = t->integer_or("damping_mode", out.damping_mode, "a mode number >= 1");
@@ -512,7 +544,9 @@ TransientConfig read_transient(const std::optional<Node>& t) {
 /// A TSR needs a rotating rotor: InputError naming `what` (the flag or key that gave the TSR).
 void require_rotating(const Case& c, const std::string& what) {
   if (!(rotor_speed(c) > 0.0)) {
-    throw InputError(what, "", "a rotating rotor (rotor.rotor_speed_rpm > 0) for a TSR");
+    throw InputError(what, "a TSR with the rotor at rest (rotor.rotor_speed_rpm = 0)",
+                     "a wind speed for a rotor at rest (wind_speed_mps, --wind-speed), or a "
+                     "rotating rotor for a TSR");
   }
 }
 
@@ -535,13 +569,23 @@ Case read_case(const Node& root, const std::string& file, const LoadOptions& opt
     throw InputError(file + ": rotor.blades", std::to_string(c.blades), "at least 1 blade");
   }
   c.rotor_speed_rpm = rotor.number("rotor_speed_rpm", "the operating rotor speed in rpm (>= 0)");
-  if (!(c.rotor_speed_rpm >= 0.0)) {
+  if (!(c.rotor_speed_rpm >= 0.0 && c.rotor_speed_rpm <= kMaxRotorSpeedRpm)) {
     throw InputError(file + ": rotor.rotor_speed_rpm", format_number(c.rotor_speed_rpm),
-                     "a rotor speed >= 0 rpm");
+                     "a rotor speed from 0 to " + format_number(kMaxRotorSpeedRpm) + " rpm");
   }
   rotor.finish();
   c.path_spec = with_file(file, [&] { return read_geometry(root.child("geometry")); });
-  c.path = with_file(file, [&] { return geometry::make_path(c.path_spec); });
+  c.path = with_file(file, [&] {
+    try {
+      return geometry::make_path(c.path_spec);
+    } catch (const InputError& e) {
+      // geometry names the points "geometry.points[i]"; the config's key is points_m
+      std::string msg = e.what();
+      const std::string from = "geometry.points", to = "geometry.points_m";
+      if (msg.rfind(from, 0) == 0 && msg.rfind(to, 0) != 0) msg.replace(0, from.size(), to);
+      throw InputError(msg);
+    }
+  });
   if (root.has("section")) {
     c.has_section = true;
     c.section_specs = with_file(file, [&] { return read_sections(root.child("section")); });
@@ -550,8 +594,8 @@ Case read_case(const Node& root, const std::string& file, const LoadOptions& opt
   } else {
     root.ignore("section");
   }
-  c.beam = read_structure(root.optional_child("structure"));
-  c.modal = read_modal(root.optional_child("modal"));
+  c.beam = with_file(file, [&] { return read_structure(root.optional_child("structure")); });
+  c.modal = with_file(file, [&] { return read_modal(root.optional_child("modal")); });
   c.aero = with_file(file, [&] { return read_aero(root.optional_child("aero"), c); });
   c.wind = with_file(file, [&] { return read_wind(root.optional_child("wind")); });
   c.transient = with_file(file, [&] { return read_transient(root.optional_child("transient")); });
@@ -573,6 +617,12 @@ void validate_modal(const ModalConfig& m,
   if (m.modal.modes < 1) {
     throw InputError(name_of("modes"), std::to_string(m.modal.modes), "at least 1 mode");
   }
+  for (const char* k : {"rpm_min", "rpm_max", "rpm_step"}) {
+    const double v = std::string(k) == "rpm_min"   ? m.rpm_min
+                     : std::string(k) == "rpm_max" ? m.rpm_max
+                                                   : m.rpm_step;
+    if (!std::isfinite(v)) throw InputError(name_of(k), format_number(v), "a finite speed in rpm");
+  }
   if (!(m.rpm_min >= 0.0)) {
     throw InputError(name_of("rpm_min"), format_number(m.rpm_min), "a rotor speed >= 0 rpm");
   }
@@ -592,8 +642,12 @@ void validate_modal(const ModalConfig& m,
   if (m.extra_modes < 0) {
     throw InputError(name_of("extra_modes"), std::to_string(m.extra_modes), "an integer >= 0");
   }
-  if (m.harmonics < 1) {
-    throw InputError(name_of("harmonics"), std::to_string(m.harmonics), "at least 1");
+  if (m.harmonics < 1 || m.harmonics > kMaxHarmonics) {
+    throw InputError(name_of("harmonics"), std::to_string(m.harmonics),
+                     "1 to " + std::to_string(kMaxHarmonics));
+  }
+  if (m.extra_modes > 1000) {
+    throw InputError(name_of("extra_modes"), std::to_string(m.extra_modes), "0 to 1000");
   }
 }
 
@@ -633,11 +687,12 @@ std::vector<double> parse_list(const std::string& text, const std::string& flag)
   auto number = [&](const std::string& s) {
     char* end = nullptr;
     const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || *end != '\0' || !(v > 0.0)) {
-      throw InputError(flag, text, "A:B:STEP or a comma-separated list of positive values");
+    if (s.empty() || *end != '\0' || !(v > 0.0) || !std::isfinite(v)) {
+      throw InputError(flag, text, "A:B:STEP or a comma-separated list of positive finite values");
     }
     return v;
   };
+  constexpr double kMaxValues = 200;
   if (text.find(':') != std::string::npos) {
     std::stringstream ss(text);
     std::string a, b, c;
@@ -646,13 +701,19 @@ std::vector<double> parse_list(const std::string& text, const std::string& flag)
     std::getline(ss, c, ':');
     const double lo = number(a), hi = number(b), step = number(c);
     if (hi < lo) throw InputError(flag, text, "A <= B in A:B:STEP");
+    // counted before anything is made: a tiny STEP must not fill the memory
+    if ((hi - lo) / step > kMaxValues) throw InputError(flag, text, "between 1 and 200 values");
     for (int k = 0; lo + k * step <= hi * (1 + 1e-12); ++k)
       out.push_back(lo + k * step);
   } else {
     std::stringstream ss(text);
     std::string item;
-    while (std::getline(ss, item, ','))
+    while (std::getline(ss, item, ',')) {
       out.push_back(number(item));
+      if (static_cast<double>(out.size()) > kMaxValues) {
+        throw InputError(flag, text, "between 1 and 200 values");
+      }
+    }
   }
   if (out.empty() || out.size() > 200) {
     throw InputError(flag, text, "between 1 and 200 values");
@@ -661,6 +722,16 @@ std::vector<double> parse_list(const std::string& text, const std::string& flag)
 }
 
 void apply_overrides(Case& c, const Overrides& o) {
+  // every numeric flag finite (CLI11 reads "inf" and "nan" as numbers)
+  const std::pair<const std::optional<double>*, const char*> reals[] = {
+      {&o.rpm_min, "--rpm-min"},           {&o.rpm_max, "--rpm-max"},
+      {&o.rpm_step, "--rpm-step"},         {&o.tsr, "--tsr"},
+      {&o.wind_speed_mps, "--wind-speed"}, {&o.wind_speed_mph, "--wind-speed-mph"}};
+  for (const auto& [v, flag] : reals) {
+    if (*v && !std::isfinite(**v)) {
+      throw InputError(flag, format_number(**v), "a finite number");
+    }
+  }
   // structure and modal sweep
   ModalConfig& m = c.modal;
   if (o.rpm_min) m.rpm_min = *o.rpm_min;
@@ -674,7 +745,9 @@ void apply_overrides(Case& c, const Overrides& o) {
     c.beam.elements = *o.mesh_elements;
   }
   if (o.threads) {
-    if (*o.threads < 1) throw InputError("--threads", std::to_string(*o.threads), "at least 1");
+    if (*o.threads < 1 || *o.threads > 1024) {
+      throw InputError("--threads", std::to_string(*o.threads), "1 to 1024 threads");
+    }
     m.threads = *o.threads;
     c.aero.params.threads = *o.threads;
   }
@@ -714,7 +787,10 @@ void apply_overrides(Case& c, const Overrides& o) {
       throw InputError("--substeps", std::to_string(*o.substeps),
                        "no --substeps with --rigid (there is no structure)");
     }
-    if (*o.substeps < 1) throw InputError("--substeps", std::to_string(*o.substeps), "at least 1");
+    if (*o.substeps < 1 || *o.substeps > kMaxSubsteps) {
+      throw InputError("--substeps", std::to_string(*o.substeps),
+                       "1 to " + std::to_string(kMaxSubsteps) + " substeps");
+    }
     c.transient.coupling.substeps = *o.substeps;
   }
 
@@ -728,29 +804,56 @@ void apply_overrides(Case& c, const Overrides& o) {
         "--wind-speed-sweep-mph",
         std::to_string(given) + " given", "at most one of them");
   }
+  // each value in range (a TSR or speed of 1e300 would pass as positive and fail as a numerical
+  // error, or as a wind speed of 0, far from the flag)
+  const auto tsr_ok = [](double t) { return t >= kMinTsr && t <= kMaxTsr; };
+  const auto speed_ok = [](double u) { return u >= kMinWindSpeed && u <= kMaxWindSpeed; };
+  const std::string tsr_range =
+      "a TSR from " + format_number(kMinTsr) + " to " + format_number(kMaxTsr);
+  const auto speed_range = [](const char* unit, double f) {
+    return std::string("a wind speed from ") + format_number(kMinWindSpeed * f) + " to " +
+           format_number(kMaxWindSpeed * f) + " " + unit;
+  };
+  const double per_mph = core::mph_to_mps(1.0);
   if (!o.tsr_sweep.empty()) {
+    for (double t : o.tsr_sweep) {
+      if (!tsr_ok(t)) throw InputError("--tsr-sweep", format_number(t), tsr_range);
+    }
     require_rotating(c, "--tsr-sweep");
     c.wind_speeds.clear();
     for (double t : o.tsr_sweep)
       c.wind_speeds.push_back(wind_for_tsr(c, t));
   } else if (!o.wind_sweep_mps.empty()) {
+    for (double u : o.wind_sweep_mps) {
+      if (!speed_ok(u)) {
+        throw InputError("--wind-speed-sweep", format_number(u), speed_range("m/s", 1.0));
+      }
+    }
     c.wind_speeds = o.wind_sweep_mps;
   } else if (!o.wind_sweep_mph.empty()) {
     c.wind_speeds.clear();
-    for (double u : o.wind_sweep_mph)
+    for (double u : o.wind_sweep_mph) {
+      if (!speed_ok(core::mph_to_mps(u))) {
+        throw InputError("--wind-speed-sweep-mph", format_number(u),
+                         speed_range("mph", 1.0 / per_mph));
+      }
       c.wind_speeds.push_back(core::mph_to_mps(u));
-  } else if (o.tsr) {
-    require_rotating(c, "--tsr");
-    if (!(*o.tsr > 0.0)) throw InputError("--tsr", format_number(*o.tsr), "a positive TSR");
-    c.wind_speeds = {wind_for_tsr(c, *o.tsr)};
-  } else if (o.wind_speed_mps || o.wind_speed_mph) {
-    const double u = o.wind_speed_mps ? *o.wind_speed_mps : core::mph_to_mps(*o.wind_speed_mph);
-    if (!(u > 0.0)) {
-      throw InputError(o.wind_speed_mps ? "--wind-speed" : "--wind-speed-mph",
-                       format_number(o.wind_speed_mps ? *o.wind_speed_mps : *o.wind_speed_mph),
-                       "a positive speed");
     }
-    c.wind_speeds = {u};
+  } else if (o.tsr) {
+    if (!tsr_ok(*o.tsr)) throw InputError("--tsr", format_number(*o.tsr), tsr_range);
+    require_rotating(c, "--tsr");
+    c.wind_speeds = {wind_for_tsr(c, *o.tsr)};
+  } else if (o.wind_speed_mps) {
+    if (!speed_ok(*o.wind_speed_mps)) {
+      throw InputError("--wind-speed", format_number(*o.wind_speed_mps), speed_range("m/s", 1.0));
+    }
+    c.wind_speeds = {*o.wind_speed_mps};
+  } else if (o.wind_speed_mph) {
+    if (!speed_ok(core::mph_to_mps(*o.wind_speed_mph))) {
+      throw InputError("--wind-speed-mph", format_number(*o.wind_speed_mph),
+                       speed_range("mph", 1.0 / per_mph));
+    }
+    c.wind_speeds = {core::mph_to_mps(*o.wind_speed_mph)};
   }
 }
 
@@ -773,7 +876,7 @@ void validate_transient(const Case& c, bool elastic) {
   }
   const double omega = rotor_speed(c);
   if (c.wind_speeds.empty()) {
-    if (c.wind.tsr > 0.0) require_rotating(c, "wind.tsr");
+    if (c.wind.tsr > 0.0) require_rotating(c, c.config_path + ": wind.tsr");
     throw InputError(c.config_path + ": wind", "",
                      "a wind section (wind_speed_mps or tsr), or --tsr / --wind-speed");
   }
@@ -823,6 +926,172 @@ void build_sections(Case& c) {
   }
   c.sections = section::SectionTable(std::move(st));
   c.section_info = info;
+}
+
+// ---------------------------------------------------------------------------------------------
+// limits
+
+double memory_limit_bytes() {
+  constexpr double kGiB = 1024.0 * 1024.0 * 1024.0;
+  if (const char* env = std::getenv("VAWT_MEMORY_LIMIT_GB")) {
+    char* end = nullptr;
+    const double gb = std::strtod(env, &end);
+    if (end == env || *end != '\0' || !std::isfinite(gb) || !(gb > 0.0)) {
+      throw InputError("VAWT_MEMORY_LIMIT_GB", env, "a positive number of GiB");
+    }
+    return gb * kGiB;
+  }
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || page <= 0) return 8.0 * kGiB;  // unknown: a modest machine
+  return 0.5 * static_cast<double>(pages) * static_cast<double>(page);
+}
+
+namespace {
+
+constexpr int kMaxBlades = 100;  ///< rotor.blades: no rotor has more (the wake's cost is B^2)
+
+/// One symmetry half of the mesh has 3 (n - 1) modes; the Arnoldi subspace needs two more.
+long max_modes(int mesh_elements) {
+  return std::max(0L, 3L * (mesh_elements - 1L) - 2L);
+}
+
+struct SizeTerms {
+  double structure = 0.0;  ///< [bytes] the structure's arrays (all threads)
+  double wake = 0.0;       ///< [bytes] wake nodes and filaments
+  double newton = 0.0;     ///< [bytes] the bound ring's Newton matrix
+  double records = 0.0;    ///< [bytes] per-step records
+  double steps = 0.0;      ///< aerodynamic steps [-]
+};
+
+double steps_of(const Case& c) {
+  if (rotor_speed(c) > 0.0) {
+    return static_cast<double>(c.transient.revs) * static_cast<double>(c.transient.steps_per_rev);
+  }
+  if (!(c.transient.time_step_s > 0.0)) return 0.0;  // validate_transient names the key
+  return std::ceil(c.transient.duration_s / c.transient.time_step_s);
+}
+
+SizeTerms size_terms(const Case& c, RunKind kind) {
+  SizeTerms t;
+  const double n = c.beam.elements, N = 18.0 * (n + 1.0);
+  const double k = c.modal.modal.modes + c.modal.extra_modes;
+  if (kind == RunKind::kModal) {
+    const double speeds = std::floor((c.modal.rpm_max - c.modal.rpm_min) / c.modal.rpm_step) + 1;
+    const double hw = std::max(1u, std::thread::hardware_concurrency());
+    const double threads = std::min(speeds, c.modal.threads > 0 ? c.modal.threads : hw);
+    t.structure = c.modal.dense ? 64.0 * N * N * threads : 8.0 * N * (150.0 + 4.0 * k) * threads;
+  }
+  if (kind == RunKind::kAeroelastic) t.structure = 8.0 * N * 150.0 * c.blades;
+  if (kind != RunKind::kModal) {
+    const double B = c.blades, E = c.aero.params.elements;
+    const double P = static_cast<double>(c.transient.stations.size());
+    t.steps = steps_of(c);
+    t.wake = 200.0 * B * (E + 1.0) * (t.steps + 1.0);
+    t.newton = 8.0 * (B * E) * (B * E);
+    t.records = t.steps * (48.0 + 160.0 * B * P);
+    if (kind == RunKind::kAeroelastic) t.records += t.steps * B * (200.0 + 48.0 * P);
+  }
+  return t;
+}
+
+std::string gib(double bytes) {
+  std::ostringstream os;
+  os.precision(3);
+  os << bytes / (1024.0 * 1024.0 * 1024.0) << " GiB";
+  return os.str();
+}
+
+}  // namespace
+
+double estimated_bytes(const Case& c, RunKind kind) {
+  const SizeTerms t = size_terms(c, kind);
+  return t.structure + t.wake + t.newton + t.records;
+}
+
+void check_limits(const Case& c, RunKind kind, const Overrides& o) {
+  const auto key = [&](bool flag, const std::string& f, const std::string& k) {
+    return flag ? f : c.config_path + ": " + k;
+  };
+  if (c.blades > kMaxBlades) {
+    throw InputError(c.config_path + ": rotor.blades", std::to_string(c.blades),
+                     "at most " + std::to_string(kMaxBlades) + " blades");
+  }
+  const bool structure = kind != RunKind::kRigid;
+  if (structure && kind == RunKind::kModal) {
+    const long k = static_cast<long>(c.modal.modal.modes) + c.modal.extra_modes;
+    if (k > max_modes(c.beam.elements)) {
+      throw InputError(
+          key(o.modes.has_value(), "--modes", "modal.modes"), std::to_string(c.modal.modal.modes),
+          "at most " + std::to_string(max_modes(c.beam.elements) - c.modal.extra_modes) +
+              " modes (with extra_modes = " + std::to_string(c.modal.extra_modes) + ": a mesh of " +
+              std::to_string(c.beam.elements) +
+              " elements has 3 (n - 1) modes in each symmetry half, less 2 for "
+              "the Arnoldi subspace)");
+    }
+  }
+  if (kind == RunKind::kAeroelastic && c.transient.damping_mode > max_modes(c.beam.elements)) {
+    throw InputError(c.config_path + ": transient.damping_mode",
+                     std::to_string(c.transient.damping_mode),
+                     "at most mode " + std::to_string(max_modes(c.beam.elements)) +
+                         " of a mesh of " + std::to_string(c.beam.elements) + " elements");
+  }
+  const SizeTerms t = size_terms(c, kind);
+  const bool rest = !(rotor_speed(c) > 0.0);
+  const std::string steps_key =
+      rest ? c.config_path + ": transient.duration_s"
+           : key(o.revs.has_value() || o.steps_per_rev.has_value(), "--revs x --steps-per-rev",
+                 "transient.revs x transient.steps_per_rev");
+  const std::string steps_value =
+      rest ? format_number(c.transient.duration_s) + " s at " +
+                 format_number(c.transient.time_step_s) + " s a step"
+           : std::to_string(c.transient.revs) + " x " + std::to_string(c.transient.steps_per_rev);
+  if (kind != RunKind::kModal && t.steps > kMaxSteps) {
+    throw InputError(steps_key, steps_value,
+                     "at most " + format_number(kMaxSteps) + " aerodynamic steps (this is " +
+                         format_number(t.steps) + ")");
+  }
+  const double limit = memory_limit_bytes(), total = t.structure + t.wake + t.newton + t.records;
+  if (total <= limit) return;
+  // Name the size that contributes most, with the largest value of it that fits (the others
+  // kept), found by bisection on the same estimate.
+  const std::string tail = " (the run would allocate about " + gib(total) + "; the limit is " +
+                           gib(limit) + ", half the memory or $VAWT_MEMORY_LIMIT_GB)";
+  const auto largest = [&](long hi, const std::function<void(Case&, long)>& set) {
+    Case trial = c;
+    long lo = 0;  // fits (or nothing does)
+    while (hi - lo > 1) {
+      const long mid = lo + (hi - lo) / 2;
+      set(trial, mid);
+      (estimated_bytes(trial, kind) <= limit ? lo : hi) = mid;
+    }
+    return std::to_string(lo);
+  };
+  if (t.structure >= t.wake + t.records && t.structure >= t.newton) {
+    const std::string n_max =
+        largest(c.beam.elements, [](Case& x, long v) { x.beam.elements = static_cast<int>(v); });
+    throw InputError(key(o.mesh_elements.has_value(), "--mesh-elements", "structure.mesh_elements"),
+                     std::to_string(c.beam.elements),
+                     "at most " + n_max + " elements" +
+                         (c.modal.dense && kind == RunKind::kModal ? " with --dense" : "") + tail);
+  }
+  if (t.newton >= t.wake + t.records) {
+    const std::string e_max = largest(c.aero.params.elements, [](Case& x, long v) {
+      x.aero.params.elements = static_cast<int>(v);
+    });
+    throw InputError(key(o.aero_elements.has_value(), "--elements", "aero.elements"),
+                     std::to_string(c.aero.params.elements),
+                     "at most " + e_max + " elements per blade" + tail);
+  }
+  // the steps: revolutions (or the duration at rest) cut down
+  const std::string s_max =
+      rest ? largest(static_cast<long>(t.steps),
+                     [](Case& x, long v) {
+                       x.transient.duration_s = static_cast<double>(v) * x.transient.time_step_s;
+                     })
+           : largest(c.transient.revs,
+                     [](Case& x, long v) { x.transient.revs = static_cast<int>(v); });
+  throw InputError(steps_key, steps_value,
+                   "at most " + s_max + (rest ? " steps" : " revolutions of these steps") + tail);
 }
 
 Case load_case(const std::string& config_path, const LoadOptions& options) {

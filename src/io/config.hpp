@@ -173,6 +173,53 @@ long step_count(const Case& c);
 /// stations in [0, 1] (InputError naming the key); `elastic`: a section and a rotating rotor too.
 void validate_transient(const Case& c, bool elastic);
 
+// ---------------------------------------------------------------------------------------------
+// Limits (README "Limits"): sizes are checked against what the run would allocate, before it
+// allocates anything, so that a typo (10^9 elements) is an input error naming the key and the
+// limit, never std::bad_alloc after minutes. The estimates are upper bounds of the large arrays,
+// in bytes (n the structural elements, N = 18 (n + 1) the descriptor system's unknowns, k the
+// modes solved, modes + extra_modes; B blades, E aerodynamic elements per blade, S steps, P
+// recorded stations):
+//   structure, sparse:  8 N (150 + 4 k) per sweep thread, per blade in the aeroelastic run
+//                       without the 4 k (factorization with its fill, Arnoldi basis; measured:
+//                       the 17-m at 3000 elements, one thread, peaks at 78 MB, 24 kB per element
+//                       above the 368-element run, where the rule gives 28.5 kB)
+//   structure, --dense: 64 N^2 (the dense state-space matrices and their factorization)
+//   wake:               200 B (E + 1) (S + 1) (node positions, velocities and their
+//                       Adams-Bashforth history, ages, filament strengths) + 8 (B E)^2 (the bound
+//                       ring's Newton matrix)
+//   records:            S (48 + 160 B P), and for the aeroelastic run S B (200 + 48 P)
+// Their sum must stay under memory_limit_bytes(). Counts have fixed ranges besides: at most
+// 3 (n - 1) - 2 modes solved (half the mesh's 6 (n - 1) modes, one symmetry half; the Arnoldi
+// subspace needs two more), at most kMaxSteps aerodynamic steps, at most kMaxSubsteps
+// structural substeps per step.
+
+/// The largest number of aerodynamic time steps of one run [-] (a million steps of a free wake
+/// is weeks of computing; the thesis's reference run has 400).
+inline constexpr double kMaxSteps = 1.0e6;
+/// The largest number of Newmark substeps per aerodynamic step [-].
+inline constexpr int kMaxSubsteps = 10000;
+/// The most Newton iterations per step for the bound circulation (aero.iterations) [-].
+inline constexpr int kMaxIterations = 1000;
+/// Operating-point ranges: tip-speed ratios (a Darrieus rotor's CP vanishes beyond TSR 10), wind
+/// speeds [m/s] (the strongest measured gusts are about 113 m/s) and rotor speeds [rpm].
+inline constexpr double kMinTsr = 0.01, kMaxTsr = 50.0;
+inline constexpr double kMinWindSpeed = 0.01, kMaxWindSpeed = 200.0;
+inline constexpr double kMaxRotorSpeedRpm = 10000.0;
+/// The highest nP harmonic checked (modal.harmonics) [-].
+inline constexpr int kMaxHarmonics = 1000;
+
+/// What a run may allocate [bytes]: $VAWT_MEMORY_LIMIT_GB (GiB) if set, else half the machine's
+/// physical memory.
+double memory_limit_bytes();
+
+enum class RunKind { kModal, kRigid, kAeroelastic };
+/// The estimated allocation of a run of `kind` on the case [bytes] (the rule above).
+double estimated_bytes(const Case& c, RunKind kind);
+/// Checks the sizes of a run of `kind` (after apply_overrides): core::InputError naming the key or
+/// flag that sets the largest size, its value, the limit and the estimate.
+void check_limits(const Case& c, RunKind kind, const Overrides& o = {});
+
 /// The airfoil table's file: absolute, relative to the config's folder, or relative to the data
 /// directory (LoadOptions::data_dir, else $VAWT_DATA_DIR). InputError naming aero.airfoil and the
 /// places looked in if it does not exist.

@@ -637,9 +637,10 @@ std::string design_yaml(const ProblemConfig& pc, const std::vector<double>& x,
   if (root["aero"] && root["aero"]["airfoil"] && pc.base.aero.present) {
     // the table where the config's reader finds it, so that best.yaml runs from anywhere
     try {
-      Case located = pc.base;
-      located.config_path = pc.config_path;
-      root["aero"]["airfoil"] = fs::absolute(resolve_airfoil(located)).lexically_normal().string();
+      // resolved where the reader found it, links followed: a config reached through a link
+      // (configs/ -> elsewhere) has its "../" taken physically, as the reader did
+      root["aero"]["airfoil"] =
+          fs::weakly_canonical(fs::absolute(resolve_airfoil(pc.base))).string();
     } catch (const InputError&) {
       // not found: left as written (the aerodynamic run that needs it says so)
     }

@@ -1,1 +1,1 @@
-vawt_test(io unit SOURCES unit_config.cpp DEPS vawt::io)
+vawt_test(io unit SOURCES unit_config.cpp unit_limits.cpp unit_config_fuzz.cpp DEPS vawt::io)

@@ -112,7 +112,7 @@ TEST(Config, NonMonotonicBladePath) {
   const auto a = s.find("geometry:");
   const auto b = s.find('\n', a);
   s.replace(a, b - a + 1, pts);
-  expect_error(s, {"case.yaml", "geometry.points[3].z", "monotonic"});
+  expect_error(s, {"case.yaml", "geometry.points_m[3].z", "monotonic"});
 }
 
 TEST(Config, BadValuesNameKeyValueAndExpectation) {
