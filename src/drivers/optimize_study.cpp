@@ -9,6 +9,7 @@
 #include "core/units.hpp"
 #include "drivers/aeroelastic_study.hpp"
 #include "drivers/modal_study.hpp"
+#include "drivers/progress.hpp"
 #include "drivers/setup.hpp"
 
 namespace vawt::drivers {
@@ -71,7 +72,7 @@ io::Case DesignSearch::best_case(const optimize::Evaluation& e) const {
 }
 
 std::vector<VerifyRun> verify_design(const DesignSearch& ds, const optimize::Evaluation& best,
-                                     bool progress) {
+                                     bool progress, const std::atomic<bool>* stop) {
   const optimize::Problem& p = ds.problem;
   io::Case c = ds.best_case(best);
   if (!c.aero.present) {
@@ -91,8 +92,12 @@ std::vector<VerifyRun> verify_design(const DesignSearch& ds, const optimize::Eva
   const beam::BeamModel model = blade_model(c);
   std::vector<VerifyRun> out;
   for (double u : c.wind_speeds) {
-    const AeroelasticRun r = run_aeroelastic(model, s, io::operating_point(c, u), nullptr, nullptr);
-    out.push_back({u, r.tsr, r.cp, r.root_te_vibratory, r.equator_u_mean, r.root_tau_mean});
+    if (stop && stop->load()) break;
+    const AeroelasticRun r = run_aeroelastic(model, s, io::operating_point(c, u), nullptr, stop);
+    if (r.records.empty()) break;  // stopped before its first step
+    out.push_back(
+        {u, r.tsr, r.cp, r.root_te_vibratory, r.equator_u_mean, r.root_tau_mean, r.partial});
+    if (r.partial) break;
   }
   return out;
 }
@@ -158,11 +163,11 @@ void write_optimize_study(const DesignSearch& ds, const optimize::SearchResult& 
         out.file("verify.csv"),
         {"wind_speed_mps", "wind_speed_mph", "tsr", "cp", "root_te_vibratory_stress_pa",
          "root_te_vibratory_stress_psi", "equator_u_mean_m", "root_axial_force_mean_n",
-         "min_margin_percent", "root_centrifugal_stress_pa"});
+         "min_margin_percent", "root_centrifugal_stress_pa", "partial"});
     for (const auto& v : verify) {
       csv.row(v.wind_speed, v.wind_speed * 3600.0 / 1609.344, v.tsr, v.cp, v.root_te_vibratory,
               core::pa_to_psi(v.root_te_vibratory), v.equator_u_mean, v.root_tau_mean,
-              best.min_margin_percent, best.root_stress_pa);
+              best.min_margin_percent, best.root_stress_pa, v.partial ? 1 : 0);
     }
     csv.close();
   }
@@ -201,7 +206,7 @@ void write_optimize_study(const DesignSearch& ds, const optimize::SearchResult& 
       {"best_evaluation", r.best + 1},
       {"variables", vars},
       {"choices", choice},
-      {"stopped", r.stopped},
+      {"stopped", r.stopped || interrupted()},  // in the search or its verification
       {"run_time_s", r.seconds},
       {"problem", p.to_json()}};
   if (!verify.empty()) {
@@ -212,9 +217,11 @@ void write_optimize_study(const DesignSearch& ds, const optimize::SearchResult& 
                    {"cp", x.cp},
                    {"root_te_vibratory_stress_mpa", x.root_te_vibratory * 1e-6},
                    {"equator_u_mean_m", x.equator_u_mean},
-                   {"root_axial_force_mean_n", x.root_tau_mean}});
+                   {"root_axial_force_mean_n", x.root_tau_mean},
+                   {"partial", x.partial}});
     }
     j["verify"] = v;
+    j["verify_partial"] = !verify.empty() && verify.back().partial;
   }
   io::write_json(out.file("summary.json"), j);
 }

@@ -9,6 +9,7 @@
 ///   vawt::drivers::DesignSearch ds = vawt::drivers::load_design_search(config);
 ///   auto result = vawt::optimize::run_search(ds.problem, &std::cerr, nullptr);
 ///   vawt::drivers::write_optimize_study(ds, result, verify_runs, out, modal_out, plot, std::cerr);
+#include <atomic>
 #include <iosfwd>
 #include <vector>
 
@@ -44,12 +45,15 @@ struct VerifyRun {
   double root_te_vibratory = 0.0;  ///< [Pa]
   double equator_u_mean = 0.0;     ///< [m]
   double root_tau_mean = 0.0;      ///< [N]
+  bool partial = false;            ///< stopped by SIGINT before the end of the run
 };
 
 /// Runs the aeroelastic model on the best design at the verify wind speeds (the config's wind if
-/// none are given). Throws core::InputError if the config has no aero section.
+/// none are given). Throws core::InputError if the config has no aero section. `stop` (may be
+/// null) ends the current run after its step and skips the remaining speeds; the runs done are
+/// returned, the last one marked partial.
 std::vector<VerifyRun> verify_design(const DesignSearch& ds, const optimize::Evaluation& best,
-                                     bool progress);
+                                     bool progress, const std::atomic<bool>* stop = nullptr);
 
 /// Writes every output into `out`; the best design's modal study goes into `modal_out`.
 void write_optimize_study(const DesignSearch& ds, const optimize::SearchResult& r,

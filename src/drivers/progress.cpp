@@ -3,9 +3,32 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 
 namespace vawt::drivers {
+
+namespace {
+std::atomic<bool> g_interrupted{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "the SIGINT flag must be lock-free");
+
+extern "C" void on_sigint(int) {
+  if (g_interrupted.exchange(true)) {
+    // the second Ctrl-C: the default action, at once
+    std::signal(SIGINT, SIG_DFL);
+    std::raise(SIGINT);
+  }
+}
+}  // namespace
+
+const std::atomic<bool>& install_interrupt_handler() {
+  std::signal(SIGINT, on_sigint);
+  return g_interrupted;
+}
+
+bool interrupted() {
+  return g_interrupted.load();
+}
 
 Progress::Progress(std::string label, long total, bool enabled, double work_exponent)
     : label_(std::move(label)),

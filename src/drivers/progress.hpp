@@ -1,7 +1,16 @@
 #pragma once
 /// \file
-/// Progress report with an ETA on stderr for long runs: silent for the first two seconds, then a
-/// bar redrawn in place on a terminal, or a line every 10 % when stderr is a file or pipe.
+/// Long runs: a progress report with an ETA on stderr (silent for the first two seconds, then a
+/// bar redrawn in place on a terminal, or a line every 10 % when stderr is a file or pipe), and
+/// Ctrl-C: install_interrupt_handler() makes the first SIGINT set a flag that the long loops
+/// (the rigid and aeroelastic marches, sweeps, the design search and its verification) poll
+/// between steps; they stop, the tool writes what was computed marked partial and exits with
+/// status 130. A second SIGINT ends the process at once (the default action).
+///
+/// Usage:
+///   const std::atomic<bool>& stop = vawt::drivers::install_interrupt_handler();
+///   for (...) { if (stop.load()) break; ... }
+#include <atomic>
 #include <chrono>
 #include <string>
 
@@ -28,5 +37,13 @@ class Progress {
   int last_decile_ = -1;
   std::chrono::steady_clock::time_point start_;
 };
+
+/// Installs the SIGINT handler (idempotent) and returns the flag it sets.
+const std::atomic<bool>& install_interrupt_handler();
+/// True once SIGINT arrived (false if the handler was never installed).
+bool interrupted();
+
+/// Exit status of a run stopped by SIGINT (128 + SIGINT, the shell's convention).
+inline constexpr int kExitInterrupted = 130;
 
 }  // namespace vawt::drivers

@@ -33,7 +33,8 @@ RigidSettings rigid_settings(const io::Case& c) {
   return s;
 }
 
-RigidRun run_rigid(const RigidSettings& s, const core::OperatingPoint& op, io::Staging* out) {
+RigidRun run_rigid(const RigidSettings& s, const core::OperatingPoint& op, io::Staging* out,
+                   const std::atomic<bool>* stop) {
   const long steps = s.steps;
   const double wind_speed = op.wind.reference_speed();
   const auto t0 = std::chrono::steady_clock::now();
@@ -69,10 +70,11 @@ RigidRun run_rigid(const RigidSettings& s, const core::OperatingPoint& op, io::S
   if (run.tsr > 0.0) label << " (TSR " << run.tsr << ")";
   // the wake grows by a row per step, so the work so far grows like steps^2
   Progress progress(label.str(), steps, s.progress, 2.0);
-  const long last_rev_begin = op.omega > 0.0 ? steps - s.steps_per_rev : 0;
-  double sum_torque = 0.0;
-  long n_avg = 0;
   for (long n = 0; n < steps; ++n) {
+    if (stop && stop->load()) {
+      run.partial = true;
+      break;
+    }
     model.step();
     StepRecord r;
     r.time = model.time();
@@ -81,10 +83,6 @@ RigidRun run_rigid(const RigidSettings& s, const core::OperatingPoint& op, io::S
     r.power = model.power();
     r.cp = aero::power_coefficient(r.power, rho, area, wind_speed);
     run.steps.push_back(r);
-    if (n >= last_rev_begin) {
-      sum_torque += r.torque;
-      ++n_avg;
-    }
     run.max_kelvin_residual = std::max(run.max_kelvin_residual, model.circulation_residual());
     for (std::size_t b = 0; b < model.loads().size(); ++b) {
       for (std::size_t k = 0; k < station_elem.size(); ++k) {
@@ -111,6 +109,16 @@ RigidRun run_rigid(const RigidSettings& s, const core::OperatingPoint& op, io::S
     progress.update(n + 1);
   }
   progress.finish();
+  // the last revolution computed (all steps for a rotor at rest or a run stopped within its first)
+  const auto done = static_cast<long>(run.steps.size());
+  const long last_rev_begin =
+      op.omega > 0.0 ? std::max(0L, done - static_cast<long>(s.steps_per_rev)) : 0;
+  double sum_torque = 0.0;
+  long n_avg = 0;
+  for (long n = last_rev_begin; n < done; ++n) {
+    sum_torque += run.steps[static_cast<std::size_t>(n)].torque;
+    ++n_avg;
+  }
   run.mean_torque = n_avg > 0 ? sum_torque / static_cast<double>(n_avg) : 0.0;
   run.mean_power = op.omega * run.mean_torque;
   run.cp = aero::power_coefficient(run.mean_power, rho, area, wind_speed);
@@ -245,8 +253,12 @@ void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vec
                       {"re_clamped_above", r.re_clamped_high},
                       {"kelvin_residual_max", r.max_kelvin_residual},
                       {"wake_nodes", r.final_wake_nodes},
-                      {"snapshots", r.snapshots}});
+                      {"snapshots", r.snapshots},
+                      {"partial", r.partial}});
   }
+  bool partial = false;
+  for (const auto& r : runs)
+    partial = partial || r.partial;
   const RigidRun& last = runs.back();
   const auto& p = s.params;
   nlohmann::json j = {
@@ -258,6 +270,7 @@ void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vec
       {"tsr", last.tsr},
       {"wind_speed_mps", last.wind_speed},
       {"rotor_speed_rpm", c.rotor_speed_rpm},
+      {"partial", partial},
       {"run_time_s", seconds},
       {"interactions", interactions},
       {"interactions_per_s", seconds > 0.0 ? interactions / seconds : 0.0},

@@ -7,11 +7,13 @@
 ///
 /// Outputs (write_rigid_study): performance.csv, elements.csv, power_curve.csv, summary.json,
 /// wake_<azimuth>deg.vtp snapshots, and with plots torque.png, elements.png, power_curve.png.
+/// A run stopped by SIGINT writes what it has, marked partial.
 ///
 /// Usage:
 ///   vawt::drivers::RigidSettings rs = vawt::drivers::rigid_settings(c);
 ///   vawt::drivers::RigidRun run = vawt::drivers::run_rigid(rs, vawt::io::operating_point(c, u),
 ///   &out);
+#include <atomic>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -64,10 +66,13 @@ struct RigidRun {
   long re_clamped_low = 0, re_clamped_high = 0;
   double max_kelvin_residual = 0.0;
   std::size_t final_wake_nodes = 0;
+  bool partial = false;  ///< stopped early (SIGINT): the averages are over the steps computed
 };
 
-/// Runs one operating point (io::operating_point). Snapshots go into `out` (may be null).
-RigidRun run_rigid(const RigidSettings& s, const core::OperatingPoint& op, io::Staging* out);
+/// Runs one operating point (io::operating_point). Snapshots go into `out` (may be null). `stop`
+/// (may be null) ends the run after the current step (RigidRun::partial).
+RigidRun run_rigid(const RigidSettings& s, const core::OperatingPoint& op, io::Staging* out,
+                   const std::atomic<bool>* stop = nullptr);
 
 void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vector<RigidRun>& runs,
                        io::Staging& out, bool plot, std::ostream& log);

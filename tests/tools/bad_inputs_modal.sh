@@ -21,9 +21,9 @@ check unknown_key geometry.arc_radus_m -- "$work/unknown_key.yaml"
 mk negative_stiffness 's/edgewise_stiffness_factor: .*/edgewise_stiffness_factor: -1.0/'
 check negative_stiffness section.edgewise_stiffness_factor -- "$work/negative_stiffness.yaml"
 mk inverted_rpm 's/rpm_max: 120/rpm_max: -5/'
-check inverted_rpm modal.rpm_max -- "$work/inverted_rpm.yaml"
+check inverted_rpm "inverted_rpm.yaml: modal.rpm_max" -- "$work/inverted_rpm.yaml"
 mk few_elements 's/mesh_elements: 368/mesh_elements: 1/'
-check few_elements structure.mesh_elements -- "$work/few_elements.yaml"
+check few_elements "few_elements.yaml: structure.mesh_elements" -- "$work/few_elements.yaml"
 cat >"$work/non_monotonic.yaml" <<'YAML'
 rotor: {blades: 2, rotor_speed_rpm: 50}
 geometry:
@@ -31,9 +31,19 @@ geometry:
   points_m: [[0, 0], [3, 2], [4, 5], [3.5, 4.5], [0, 9]]
 section: {type: naca_shell, chord_m: 0.4, thickness_ratio: 0.15, wall_thickness_m: 0.004, material: steel}
 YAML
-check non_monotonic 'geometry.points[3].z' -- "$work/non_monotonic.yaml"
+check non_monotonic 'non_monotonic.yaml: geometry.points_m[3].z' -- "$work/non_monotonic.yaml"
 check inverted_rpm_flags --rpm-max -- "$good" --rpm-min 80 --rpm-max 40
 check few_elements_flag --mesh-elements -- "$good" --mesh-elements 1
 check missing_file nonexistent.yaml -- "$work/nonexistent.yaml"
 check bad_flag --no-such-flag -- "$good" --no-such-flag
+# issue 13: sizes against what the run would allocate, modes beyond the mesh (used to exit 3),
+# non-finite flags, a directory as the config
+check huge_mesh "--mesh-elements: got '1000000000'" -- "$good" --mesh-elements 1000000000
+mk huge_mesh_key 's/mesh_elements: 368/mesh_elements: 1000000000/'
+check huge_mesh_key "huge_mesh_key.yaml: structure.mesh_elements" -- "$work/huge_mesh_key.yaml"
+check many_modes "--modes: got '100000'" -- "$good" --modes 100000
+check inf_rpm "--rpm-max: got 'inf'" -- "$good" --rpm-max inf
+check nan_step "--rpm-step: got 'nan'" -- "$good" --rpm-step nan
+mkdir -p "$work/dir.yaml"
+check dir_config "a directory" -- "$work/dir.yaml"
 exit $fail

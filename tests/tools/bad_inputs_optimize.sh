@@ -73,4 +73,37 @@ elif [ "$(wc -l <"$out/history.csv")" -lt 3 ]; then
 else
   echo "ok   sigint: exit 130, $(($(wc -l <"$out/history.csv") - 1)) evaluations kept"
 fi
+
+# SIGINT during --verify: the search is kept (it used to be lost: the handler was dropped before
+# the verification), the verification run so far is written marked partial, no staging folder
+airfoil_rel=$(sed -n 's/^  airfoil: *\([^ #]*\).*/\1/p' "$good" | head -1)
+airfoil=$(cd "$cfgdir" && realpath "$airfoil_rel")
+sed -e "s|airfoil: $airfoil_rel|airfoil: $airfoil|" \
+  -e 's|^  verify:$|  verify:\n    revs: 500\n    steps_per_rev: 20|' "$good" >"$work/verify-long.yaml"
+out="$work/out-sigint-verify"
+"$tool" "$work/verify-long.yaml" --out "$out" --max-evals 6 --verify >/dev/null \
+  2>"$work/verify.stderr" &
+pid=$!
+# the verification's progress line (after its first 2 s) says it is running
+for _ in $(seq 240); do
+  grep -q "aeroelastic (TSR" "$work/verify.stderr" && break
+  sleep 0.5
+done
+kill -INT $pid
+wait $pid
+rc=$?
+if [ $rc -ne 130 ]; then
+  echo "FAIL sigint_verify: exit status $rc, expected 130"; fail=1
+elif [ "$(($(wc -l <"$out/history.csv") - 1))" -ne 6 ]; then
+  echo "FAIL sigint_verify: history.csv does not hold the 6 evaluations"; fail=1
+elif ! python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert s['stopped'] is True and s['verify_partial'] is True, s" \
+    "$out/summary.json"; then
+  echo "FAIL sigint_verify: summary.json not marked stopped with a partial verification"; fail=1
+elif [ ! -s "$out/best.yaml" ] || [ ! -s "$out/verify.csv" ]; then
+  echo "FAIL sigint_verify: best.yaml or verify.csv missing"; fail=1
+elif ls -A "$out" | grep -q '^\.staging-'; then
+  echo "FAIL sigint_verify: the staging folder was left"; fail=1
+else
+  echo "ok   sigint_verify: exit 130, the search and a partial verification written"
+fi
 exit $fail

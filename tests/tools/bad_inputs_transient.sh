@@ -17,11 +17,14 @@ check_elastic() {  # check_elastic NAME EXPECTED_FRAGMENT -- ARGS...  (the aeroe
   check_bad "$@" --quiet
 }
 
-# configs are written next to the shipped one so that its relative airfoil path still resolves
+# Broken configs go into $work (never into configs/: a read-only checkout, parallel runs), with
+# the shipped config's airfoil table given by its absolute path.
+airfoil_rel=$(sed -n 's/^  airfoil: *\([^ #]*\).*/\1/p' "$good" | head -1)
+airfoil=$(cd "$cfgdir" && realpath "$airfoil_rel")
 mk() {  # mk NAME SED_EXPRESSION
-  sed -e "$2" "$good" >"$cfgdir/.bad-$1.yaml"
+  sed -e "s|airfoil: $airfoil_rel|airfoil: $airfoil|" -e "$2" "$good" >"$work/.bad-$1.yaml"
 }
-trap 'rm -f "$cfgdir"/.bad-*.yaml "$cfgdir"/.bad-*.dat' EXIT
+cfgdir=$work
 
 mk missing_airfoil 's|NACA_0015.dat|NACA_9999.dat|'
 check missing_airfoil NACA_9999.dat -- "$cfgdir/.bad-missing_airfoil.yaml"
@@ -63,7 +66,8 @@ check bad_sweep --tsr-sweep -- "$good" --tsr-sweep 5:3:1
 check two_speeds "at most one" -- "$good" --tsr 4 --wind-speed 10
 
 # the aeroelastic run
-sed -e '/^section:/,/^[a-z]/{/^section:/d;/^  /d}' -e 's|^aero:|aero:\n  chord_m: 0.61|' "$good" \
+sed -e "s|airfoil: $airfoil_rel|airfoil: $airfoil|" \
+  -e '/^section:/,/^[a-z]/{/^section:/d;/^  /d}' -e 's|^aero:|aero:\n  chord_m: 0.61|' "$good" \
   >"$cfgdir/.bad-no_section.yaml"
 check_elastic no_section "or pass --rigid" -- "$cfgdir/.bad-no_section.yaml"
 check_elastic zero_substeps --substeps -- "$good" --substeps 0
@@ -76,6 +80,81 @@ mk bad_start 's|^transient:|transient:\n  initial_state: moving|'
 check_elastic bad_start transient.initial_state -- "$cfgdir/.bad-bad_start.yaml"
 mk damping_mode 's|^transient:|transient:\n  damping_mode: 0|'
 check_elastic damping_mode transient.damping_mode -- "$cfgdir/.bad-damping_mode.yaml"
+
+# --- issue 13, one check per class
+small=(--revs 1 --steps-per-rev 8 --elements 4)
+# sizes: checked against what the run would allocate, before allocating
+check huge_elements --elements -- "$good" --elements 1000000000
+check huge_revs "aerodynamic steps" -- "$good" --revs 1000000000
+# non-finite and out-of-range flags, named with their value
+check inf_tsr "--tsr: got 'inf'" -- "$good" --tsr inf
+check inf_wind "--wind-speed: got 'inf'" -- "$good" --wind-speed inf
+check huge_tsr "--tsr: got '1e+300'" -- "$good" --tsr 1e300
+check nan_sweep --tsr-sweep -- "$good" --tsr-sweep 2,nan
+check tiny_step --tsr-sweep -- "$good" --tsr-sweep 1:2:1e-300
+# files: a directory, bytes that are not UTF-8, a key given twice, an airfoil row that does not
+# parse
+mkdir -p "$work/a-directory.yaml"
+check dir_config "a directory" -- "$work/a-directory.yaml"
+mk latin1 's|^name: .*|name: caf\xe9|'
+check latin1 ".bad-latin1.yaml:" -- "$cfgdir/.bad-latin1.yaml"
+mk duplicate 's|^transient:|transient:\n  revs: 3\n  revs: 4|'
+check duplicate "given twice" -- "$cfgdir/.bad-duplicate.yaml"
+sed -e '/^-5.0000/s/.*/-5.0000\t-0.4?00\t0.0120\t0.0000/' "$airfoil" >"$cfgdir/.bad-row.dat"
+mk bad_row 's|airfoil: .*|airfoil: .bad-row.dat|'
+check bad_row "data row" -- "$cfgdir/.bad-bad_row.yaml" "${small[@]}"
+# a rotor at rest: the keys it needs are named, with the file
+mk at_rest 's|rotor_speed_rpm: .*|rotor_speed_rpm: 0|'
+check at_rest ".bad-at_rest.yaml: wind.tsr" -- "$cfgdir/.bad-at_rest.yaml"
+check_elastic at_rest_elastic ".bad-at_rest.yaml: " -- "$cfgdir/.bad-at_rest.yaml" --wind-speed 8
+
+# output folders: a folder of other files is refused before computing; a folder of an earlier
+# run is replaced completely (its wake snapshot does not stay beside the new summary)
+mkdir -p "$work/foreign"
+echo mine >"$work/foreign/notes.txt"
+"$tool" "$good" --rigid --quiet --out "$work/foreign" "${small[@]}" 2>"$work/foreign.stderr"
+rc=$?
+if [ $rc -ne 2 ] || ! grep -q "notes.txt" "$work/foreign.stderr" ||
+  [ "$(ls -A "$work/foreign")" != notes.txt ]; then
+  echo "FAIL foreign_folder: exit $rc, expected 2 naming notes.txt and nothing written"
+  cat "$work/foreign.stderr"; fail=1
+else
+  echo "ok   foreign_folder: $(cat "$work/foreign.stderr")"
+fi
+rerun="$work/rerun"
+"$tool" "$good" --rigid --quiet --out "$rerun" --revs 6 --steps-per-rev 8 --elements 4 || fail=1
+snap=$(ls "$rerun" | grep '^wake_' | head -1)
+"$tool" "$good" --rigid --quiet --out "$rerun" "${small[@]}" || fail=1
+if [ -z "$snap" ]; then
+  echo "FAIL rerun: the first run wrote no wake snapshot"; fail=1
+elif [ -e "$rerun/$snap" ]; then
+  echo "FAIL rerun: $snap of the earlier run is still beside the new outputs"; fail=1
+elif ls -A "$rerun" | grep -q '^\.staging-'; then
+  echo "FAIL rerun: a staging folder was left"; fail=1
+else
+  echo "ok   rerun: the earlier run's $snap was replaced"
+fi
+
+# SIGINT in the rigid run: exit 130, what was computed written and marked partial, no staging
+out="$work/out-sigint-rigid"
+"$tool" "$good" --rigid --out "$out" --revs 200 --steps-per-rev 20 --elements 6 --quiet &
+pid=$!
+sleep 3
+kill -INT $pid
+wait $pid
+rc=$?
+if [ $rc -ne 130 ]; then
+  echo "FAIL sigint_rigid: exit status $rc, expected 130"; fail=1
+elif ! python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert s['partial'] is True, s" \
+    "$out/summary.json"; then
+  echo "FAIL sigint_rigid: summary.json not marked partial"; fail=1
+elif [ "$(wc -l <"$out/performance.csv")" -lt 3 ]; then
+  echo "FAIL sigint_rigid: performance.csv lost the computed steps"; fail=1
+elif ls -A "$out" | grep -q '^\.staging-'; then
+  echo "FAIL sigint_rigid: the staging folder was left"; fail=1
+else
+  echo "ok   sigint_rigid: exit 130, $(($(wc -l <"$out/performance.csv") - 1)) steps kept, partial"
+fi
 
 # SIGINT: the run stops, exits 130 and keeps what it computed, marked partial
 out="$work/out-sigint"

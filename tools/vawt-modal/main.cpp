@@ -43,6 +43,8 @@ int main(int argc, char** argv) {
     io::Case c = io::load_case(config);
     io::validate_structure(c);
     io::apply_overrides(c, o);
+    io::check_limits(c, io::RunKind::kModal, o);
+    io::check_output_dir(out_dir);
 
     const drivers::ModalStudy study = drivers::run_modal_study(c);
     io::Staging out(out_dir);

@@ -6,7 +6,6 @@
 // 2 bad input, 3 numerical failure, 130 interrupted (what was found is written).
 #include <algorithm>
 #include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -15,15 +14,11 @@
 #include "cli_main.hpp"
 #include "core/units.hpp"
 #include "drivers/optimize_study.hpp"
+#include "drivers/progress.hpp"
 #include "drivers/setup.hpp"
 #include "io/config.hpp"
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-extern "C" void on_sigint(int) {
-  g_stop.store(true);
-}
 
 constexpr int kExitInfeasible = 4;
 
@@ -50,6 +45,7 @@ int main(int argc, char** argv) {
   cli::parse(app, argc, argv, "vawt-optimize");
 
   return cli::guarded("vawt-optimize", [&] {
+    const std::atomic<bool>& stop = drivers::install_interrupt_handler();
     io::LoadOptions lo;
     lo.data_dir = data_dir;
     drivers::DesignSearch ds = drivers::load_design_search(config, lo, o);
@@ -60,15 +56,21 @@ int main(int argc, char** argv) {
       }
       (void)drivers::aero_params(ds.config.base);  // its airfoil table, before the search
     }
+    io::check_limits(ds.config.base, io::RunKind::kModal);
+    io::check_output_dir(out_dir);
     io::Staging out(out_dir);
-    io::Staging modal_out(out_dir + "/best-modal");
-    std::signal(SIGINT, on_sigint);
-    const optimize::SearchResult r = optimize::run_search(p, quiet ? nullptr : &std::cerr, &g_stop);
-    std::signal(SIGINT, SIG_DFL);
-    if (r.best < 0) throw core::NumericalError("vawt-optimize: no design was evaluated");
+    io::Staging modal_out(out, "best-modal");
+    const optimize::SearchResult r = optimize::run_search(p, quiet ? nullptr : &std::cerr, &stop);
+    if (r.best < 0) {
+      if (stop.load()) {
+        std::cerr << "vawt-optimize: interrupted before the first evaluation; nothing written\n";
+        return drivers::kExitInterrupted;
+      }
+      throw core::NumericalError("vawt-optimize: no design was evaluated");
+    }
     const optimize::Evaluation& best = r.best_evaluation();
     std::vector<drivers::VerifyRun> vr;
-    if (verify && best.ok && !r.stopped) vr = drivers::verify_design(ds, best, !quiet);
+    if (verify && best.ok && !stop.load()) vr = drivers::verify_design(ds, best, !quiet, &stop);
     drivers::write_optimize_study(ds, r, vr, out, modal_out, plot, std::cerr);
     out.commit();
     modal_out.commit();
@@ -96,14 +98,14 @@ int main(int argc, char** argv) {
       }
       for (const auto& v : vr) {
         std::printf(
-            "  verify: U %.2f m/s (TSR %.2f): CP %.3f, root TE vibratory %.2f MPa (%.0f psi)\n",
+            "  verify: U %.2f m/s (TSR %.2f): CP %.3f, root TE vibratory %.2f MPa (%.0f psi)%s\n",
             v.wind_speed, v.tsr, v.cp, v.root_te_vibratory * 1e-6,
-            core::pa_to_psi(v.root_te_vibratory));
+            core::pa_to_psi(v.root_te_vibratory), v.partial ? "  [stopped: partial]" : "");
       }
       std::cout << "  results in " << out_dir
                 << " (best.yaml, history.csv, summary.json, best-modal/)\n";
     }
-    if (r.stopped) return 130;
+    if (r.stopped || stop.load()) return drivers::kExitInterrupted;
     if (!best.feasible) {
       std::cerr << "vawt-optimize: no feasible design in " << r.history.size()
                 << " evaluations; the least-violating one is written (best.yaml): "

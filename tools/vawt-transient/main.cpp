@@ -5,7 +5,6 @@
 //                  [--tsr-sweep A:B:STEP|X,Y,Z] [--wind-speed-sweep A:B:STEP|X,Y,Z]
 //                  [--wind-speed-sweep-mph A:B:STEP|X,Y,Z] [--data-dir DIR] [--plot] [--quiet]
 #include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -13,33 +12,36 @@
 #include "cli_main.hpp"
 #include "core/units.hpp"
 #include "drivers/aeroelastic_study.hpp"
+#include "drivers/progress.hpp"
 #include "drivers/rigid_study.hpp"
 #include "drivers/setup.hpp"
 #include "io/config.hpp"
 
 namespace {
 
-std::atomic<bool> g_stop{false};
-extern "C" void on_sigint(int) {
-  g_stop.store(true);
+/// Ctrl-C before the first step of the first run: nothing to write.
+int nothing_computed() {
+  std::cerr << "vawt-transient: interrupted before the first step; nothing written\n";
+  return vawt::drivers::kExitInterrupted;
 }
 
 /// The aeroelastic run(s): one per wind speed; SIGINT stops after the current step and keeps
-/// what was computed (summary.json says partial).
+/// what was computed (summary.json says partial), skipping the remaining speeds.
 int run_elastic(const vawt::io::Case& c, bool progress, const std::string& out_dir, bool plot,
-                bool quiet) {
+                bool quiet, const std::atomic<bool>& stop) {
   using namespace vawt;
   drivers::AeroelasticSettings s = drivers::aeroelastic_settings(c);
   s.run.progress = progress;
   const beam::BeamModel model = drivers::blade_model(c);
   io::Staging out(out_dir);
-  std::signal(SIGINT, on_sigint);
   std::vector<drivers::AeroelasticRun> runs;
   for (double u : c.wind_speeds) {
-    runs.push_back(drivers::run_aeroelastic(model, s, io::operating_point(c, u), &out, &g_stop));
-    if (runs.back().partial) break;
+    if (stop.load()) break;
+    runs.push_back(drivers::run_aeroelastic(model, s, io::operating_point(c, u), &out, &stop));
+    if (runs.back().records.empty()) runs.pop_back();  // stopped before its first step
+    if (stop.load()) break;
   }
-  std::signal(SIGINT, SIG_DFL);
+  if (runs.empty()) return nothing_computed();
   drivers::write_aeroelastic_study(c, model, s, runs, out, plot, std::cerr);
   out.commit();
   if (!quiet) {
@@ -58,7 +60,7 @@ int run_elastic(const vawt::io::Case& c, bool progress, const std::string& out_d
     }
     std::cout << "  results in " << out_dir << "\n";
   }
-  return !runs.empty() && runs.back().partial ? 130 : 0;
+  return stop.load() ? drivers::kExitInterrupted : 0;
 }
 
 }  // namespace
@@ -91,6 +93,7 @@ int main(int argc, char** argv) {
   cli::parse(app, argc, argv, "vawt-transient");
 
   return cli::guarded("vawt-transient", [&] {
+    const std::atomic<bool>& stop = drivers::install_interrupt_handler();
     if (!sweep.empty()) o.tsr_sweep = io::parse_list(sweep, "--tsr-sweep");
     if (!wind_sweep.empty()) o.wind_sweep_mps = io::parse_list(wind_sweep, "--wind-speed-sweep");
     if (!wind_sweep_mph.empty()) {
@@ -101,13 +104,20 @@ int main(int argc, char** argv) {
     io::Case c = io::load_case(config, lo);
     o.rigid = rigid;
     io::apply_overrides(c, o);
-    if (!rigid) return run_elastic(c, !quiet, out_dir, plot, quiet);
+    io::check_limits(c, rigid ? io::RunKind::kRigid : io::RunKind::kAeroelastic, o);
+    io::check_output_dir(out_dir);
+    if (!rigid) return run_elastic(c, !quiet, out_dir, plot, quiet, stop);
     drivers::RigidSettings s = drivers::rigid_settings(c);
     s.progress = !quiet;
     io::Staging out(out_dir);
     std::vector<drivers::RigidRun> runs;
-    for (double u : c.wind_speeds)
-      runs.push_back(drivers::run_rigid(s, io::operating_point(c, u), &out));
+    for (double u : c.wind_speeds) {
+      if (stop.load()) break;
+      runs.push_back(drivers::run_rigid(s, io::operating_point(c, u), &out, &stop));
+      if (runs.back().steps.empty()) runs.pop_back();  // stopped before its first step
+      if (stop.load()) break;
+    }
+    if (runs.empty()) return nothing_computed();
     drivers::write_rigid_study(c, s, runs, out, plot, std::cerr);
     out.commit();
     if (!quiet) {
@@ -117,12 +127,13 @@ int main(int argc, char** argv) {
       for (const auto& r : runs) {
         std::printf(
             "  TSR %6.3f  U %7.3f m/s  CP %7.4f  CQ %7.4f  torque %10.1f N m  (%.1f s, %.3g "
-            "interactions/s, Re clamped %ld/%ld)\n",
+            "interactions/s, Re clamped %ld/%ld)%s\n",
             r.tsr, r.wind_speed, r.cp, r.cq, r.mean_torque, r.seconds,
-            r.seconds > 0 ? r.interactions / r.seconds : 0.0, r.re_clamped_low, r.re_clamped_high);
+            r.seconds > 0 ? r.interactions / r.seconds : 0.0, r.re_clamped_low, r.re_clamped_high,
+            r.partial ? "  [stopped: partial]" : "");
       }
       std::cout << "  results in " << out_dir << "\n";
     }
-    return 0;
+    return stop.load() ? drivers::kExitInterrupted : 0;
   });
 }

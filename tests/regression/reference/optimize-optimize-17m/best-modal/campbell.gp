@@ -1,4 +1,4 @@
-# Campbell diagram of optimize-17m-best (gnuplot /tmp/tmp.vPK7D8aFVP/out/optimize-optimize-17m/best-modal/.staging-4910/campbell.gp)
+# Campbell diagram of optimize-17m-best (gnuplot <staging>/best-modal/campbell.gp)
 set terminal pngcairo size 1000,700 font ',11'
 set output 'campbell.png'
 set title 'Campbell diagram: optimize-17m-best'
