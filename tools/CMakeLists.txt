@@ -10,3 +10,7 @@ target_link_libraries(vawt-transient PRIVATE vawt::drivers vawt_cli vawt::warnin
 
 add_executable(vawt-optimize vawt-optimize/main.cpp)
 target_link_libraries(vawt-optimize PRIVATE vawt::drivers vawt_cli vawt::warnings)
+
+# cmake --install build --prefix ~/.local puts the tools in ~/.local/bin (README "Install").
+include(GNUInstallDirs)
+install(TARGETS vawt-modal vawt-transient vawt-optimize RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

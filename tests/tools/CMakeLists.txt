@@ -57,3 +57,9 @@ add_test(NAME tools.modal_ignores_missing_airfoil
                  ${PROJECT_SOURCE_DIR}/configs/sandia-17m.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/modal-missing-airfoil)
 set_tests_properties(tools.modal_ignores_missing_airfoil PROPERTIES LABELS "unit;tools" TIMEOUT 120)
+
+# README's commands run as written after scripts/quickstart (reduced size by appended options).
+add_test(NAME tools.readme_commands
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/readme_commands.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/readme)
+set_tests_properties(tools.readme_commands PROPERTIES LABELS "smoke;tools" TIMEOUT 300)
