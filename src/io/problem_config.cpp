@@ -520,9 +520,17 @@ ProblemConfig load_problem(const std::string& config_path, const LoadOptions& op
     k.modes = c->integer_or("modes", k.modes, "a number of modes >= 1");
     if (k.modes < 1)
       throw InputError(where("constraints.modes"), std::to_string(k.modes), "at least 1");
+    // the modal runs solve these modes plus extra_modes (io::check_limits's rule)
+    const long most = 3L * (base.beam.elements - 1L) - 2L - base.modal.extra_modes;
+    if (k.modes > most) {
+      throw InputError(where("constraints.modes"), std::to_string(k.modes),
+                       "at most " + std::to_string(most) + " modes for a mesh of " +
+                           std::to_string(base.beam.elements) + " elements");
+    }
     k.harmonics = c->integer_or("harmonics", k.harmonics, "a number of harmonics >= 0");
-    if (k.harmonics < 0) {
-      throw InputError(where("constraints.harmonics"), std::to_string(k.harmonics), "0 or more");
+    if (k.harmonics < 0 || k.harmonics > kMaxHarmonics) {
+      throw InputError(where("constraints.harmonics"), std::to_string(k.harmonics),
+                       "0 to " + std::to_string(kMaxHarmonics));
     }
     k.margin_percent = c->non_negative_or("margin_percent", k.margin_percent, "a margin in % >= 0");
     if (auto b = c->optional_child("band_rpm")) {

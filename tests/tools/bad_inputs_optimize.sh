@@ -37,6 +37,11 @@ check no_aero --verify -- "$work/bad-no_aero.yaml" --verify
 check algorithm --algorithm -- "$good" --algorithm simplex+cobyla
 check max_evals --max-evals -- "$good" --max-evals 0
 check seed --seed -- "$good" --seed -3
+# issue 13: the constrained modes beyond the mesh (used to reach the eigen engine: exit 3)
+mk many_modes 's/^    modes: 4/    modes: 100000/'
+check many_modes "optimize.constraints.modes: got '100000'" -- "$work/bad-many_modes.yaml"
+mkdir -p "$work/dir.yaml"
+check dir_config "a directory" -- "$work/dir.yaml"
 
 # impossible: 40 % from every harmonic 1P..6P over 45-55 rpm
 mk impossible 's/margin_percent: 5/margin_percent: 40/'
