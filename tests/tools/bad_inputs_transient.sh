@@ -174,4 +174,8 @@ elif [ "$(wc -l <"$out/history.csv")" -lt 3 ]; then
 else
   echo "ok   sigint: exit 130, $(($(wc -l <"$out/history.csv") - 1)) steps kept, partial"
 fi
+# nothing of this script lands beside the shipped configs (a read-only checkout, parallel runs)
+if ls -A "$(dirname "$good")" | grep -q '^\.bad-'; then
+  echo "FAIL: broken configs were written into $(dirname "$good")"; fail=1
+fi
 exit $fail
