@@ -13,3 +13,7 @@ target_link_libraries(vawt-optimize PRIVATE vawt::drivers vawt_cli vawt::warning
 
 add_executable(vawt-cases vawt-cases/main.cpp)
 target_link_libraries(vawt-cases PRIVATE vawt::drivers vawt_cli vawt::warnings)
+
+# cmake --install build --prefix ~/.local puts the tools in ~/.local/bin (README "Install").
+include(GNUInstallDirs)
+install(TARGETS vawt-modal vawt-transient vawt-optimize vawt-cases RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -520,9 +520,17 @@ ProblemConfig load_problem(const std::string& config_path, const LoadOptions& op
     k.modes = c->integer_or("modes", k.modes, "a number of modes >= 1");
     if (k.modes < 1)
       throw InputError(where("constraints.modes"), std::to_string(k.modes), "at least 1");
+    // the modal runs solve these modes plus extra_modes (io::check_limits's rule)
+    const long most = 3L * (base.beam.elements - 1L) - 2L - base.modal.extra_modes;
+    if (k.modes > most) {
+      throw InputError(where("constraints.modes"), std::to_string(k.modes),
+                       "at most " + std::to_string(most) + " modes for a mesh of " +
+                           std::to_string(base.beam.elements) + " elements");
+    }
     k.harmonics = c->integer_or("harmonics", k.harmonics, "a number of harmonics >= 0");
-    if (k.harmonics < 0) {
-      throw InputError(where("constraints.harmonics"), std::to_string(k.harmonics), "0 or more");
+    if (k.harmonics < 0 || k.harmonics > kMaxHarmonics) {
+      throw InputError(where("constraints.harmonics"), std::to_string(k.harmonics),
+                       "0 to " + std::to_string(kMaxHarmonics));
     }
     k.margin_percent = c->non_negative_or("margin_percent", k.margin_percent, "a margin in % >= 0");
     if (auto b = c->optional_child("band_rpm")) {
@@ -637,9 +645,10 @@ std::string design_yaml(const ProblemConfig& pc, const std::vector<double>& x,
   if (root["aero"] && root["aero"]["airfoil"] && pc.base.aero.present) {
     // the table where the config's reader finds it, so that best.yaml runs from anywhere
     try {
-      Case located = pc.base;
-      located.config_path = pc.config_path;
-      root["aero"]["airfoil"] = fs::absolute(resolve_airfoil(located)).lexically_normal().string();
+      // resolved where the reader found it, links followed: a config reached through a link
+      // (configs/ -> elsewhere) has its "../" taken physically, as the reader did
+      root["aero"]["airfoil"] =
+          fs::weakly_canonical(fs::absolute(resolve_airfoil(pc.base))).string();
     } catch (const InputError&) {
       // not found: left as written (the aerodynamic run that needs it says so)
     }

@@ -82,3 +82,8 @@ add_test(NAME tools.optimize.verify_top
                  ${PROJECT_SOURCE_DIR}/configs/optimize-17m.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/verify-top)
 set_tests_properties(tools.optimize.verify_top PROPERTIES LABELS "verification;tools" TIMEOUT 300)
+# README's commands run as written after scripts/quickstart (reduced size by appended options).
+add_test(NAME tools.readme_commands
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/readme_commands.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/readme)
+set_tests_properties(tools.readme_commands PROPERTIES LABELS "smoke;tools" TIMEOUT 300)
