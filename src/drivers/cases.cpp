@@ -196,7 +196,7 @@ GatherResult gather(io::CaseList& list, bool plot, std::ostream& log) {
     }
   }
   io::write_cases_csv(list);
-  io::Staging out(list.dir);
+  io::Staging out(list.dir, false);  // the case list's own folder (cases.json checked)
   {
     std::vector<std::string> h = {"case_id"};
     for (const auto& a : list.axes)

@@ -62,8 +62,8 @@ void check_output_dir(const std::string& dir, const std::string& flag) {
   if (ec) throw core::InputError(flag, dir, "a readable directory (" + ec.message() + ")");
 }
 
-Staging::Staging(std::string dir) : dir_(std::move(dir)) {
-  check_output_dir(dir_);
+Staging::Staging(std::string dir, bool check) : dir_(std::move(dir)) {
+  if (check) check_output_dir(dir_);
   std::error_code ec;
   created_ = fs::create_directories(dir_, ec);
   if (ec)

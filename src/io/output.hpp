@@ -37,7 +37,9 @@ void check_output_dir(const std::string& dir, const std::string& flag = "--out")
 
 class Staging {
  public:
-  explicit Staging(std::string dir);
+  /// `check`: apply the output-folder policy (check_output_dir); false for a folder another part
+  /// of the run owns and has checked, e.g. a case list's, which gather writes into.
+  explicit Staging(std::string dir, bool check = true);
   /// A sub-folder of `parent`'s outputs (e.g. "best-modal"): its files are written straight into
   /// the parent's staging folder and moved, replaced and listed with the parent's.
   Staging(Staging& parent, const std::string& subdir);
