@@ -59,7 +59,19 @@ struct AeroParams {
   VelocityPoint velocity_point = VelocityPoint::kMidpoint;  ///< where UR is taken
   int iterations = 20;                 ///< Newton iterations at most (kIterate) [-]
   double iteration_tolerance = 1e-10;  ///< stop when max |Gamma - G(Gamma)| < tol max |G| [-]
-  int threads = 0;                     ///< OpenMP threads (0: default) [-]
+  /// Physical bounds on an iterated circulation (kIterate; aero/circulation.hpp), with
+  /// V_k = Omega r_k + max(U_inf(z_k), U_ref) the rotor's own speed scale at element k: the
+  /// relative speed |UR_k| (3-D) <= max_speed_ratio V_k, and the change in a step |Gamma_k -
+  /// Gamma_k(t - dt)| <= max_circulation_jump C max|CL| V_k (1: the whole swing from -max|CL| to
+  /// +max|CL| at V_k in one step). A solve that ends outside them (after one restart from the
+  /// lagged value) falls back to the lagged near wake for that step
+  /// (VortexModel::circulation_fallbacks()).
+  double max_speed_ratio = 3.0;       ///< [-]
+  double max_circulation_jump = 1.0;  ///< [-]
+  /// A solve within the bounds that missed iteration_tolerance is still used (and counted) when
+  /// its max |Gamma - G(Gamma)| / max |G| is at most this; above it the step falls back [-].
+  double max_unconverged_residual = 1e-3;
+  int threads = 0;  ///< OpenMP threads (0: default) [-]
 };
 
 /// Rotor speed Omega [rad/s] about +j, free stream U_inf(height) along +i [m/s], time step [s]

@@ -59,6 +59,10 @@ VortexModel::VortexModel(AeroParams params, OperatingPoint op, std::unique_ptr<F
   state_.loads.assign(state_.blades.size(),
                       std::vector<ElementLoad>(static_cast<std::size_t>(params_.elements)));
   area_ = params_.path->swept_area();
+  for (const AirfoilTable::Block& blk : params_.airfoil->blocks()) {
+    for (double cl : blk.cl)
+      cl_max_ = std::max(cl_max_, std::abs(cl));
+  }
 }
 
 VortexModel::VortexModel(const VortexModel& o)
@@ -67,6 +71,7 @@ VortexModel::VortexModel(const VortexModel& o)
       s_node_(o.s_node_),
       phase_(o.phase_),
       area_(o.area_),
+      cl_max_(o.cl_max_),
       deflection_(o.deflection_),
       state_(o.state_),
       far_(o.far_->clone()),
@@ -386,8 +391,36 @@ void VortexModel::evaluate_loads() {
     for (std::size_t e = 0; e < ne; ++e)
       gamma(static_cast<Eigen::Index>(b * ne + e)) = state_.blades[b].gamma[e];
   }
+  // The rotor's own speed scale at each element for the bounds, V_k = Omega r_k + U_inf(z_k),
+  // U_inf(z_k) no less than the reference speed (a sheared profile is slower near the ground).
+  Eigen::VectorXd v_ref(static_cast<Eigen::Index>(nel));
+  for (std::size_t b = 0; b < nb; ++b) {
+    const BladeWake& bl = state_.blades[b];
+    for (std::size_t e = 0; e < ne; ++e) {
+      const Eigen::Vector3d mid = 0.5 * (bl.node_in[e] + bl.node_in[e + 1]);
+      v_ref(static_cast<Eigen::Index>(b * ne + e)) =
+          op_.omega * state_.loads[b][e].r +
+          std::max(std::abs(free_stream(mid).x()), op_.wind.reference_speed());
+    }
+  }
+  // |UR_k| (3-D) of the flow induced by circulation g over V_k, and the worst element.
+  auto speed_ratio = [&](const Eigen::VectorXd& g, std::size_t* worst) {
+    double m = 0.0;
+    for (std::size_t k = 0; k < nel; ++k) {
+      const double q =
+          (kin[k].u_kin_in + u0[k] + A[k] * g).norm() / v_ref(static_cast<Eigen::Index>(k));
+      if (q > m) {
+        m = q;
+        if (worst) *worst = k;
+      }
+    }
+    return m;
+  };
+  const Eigen::VectorXd gamma_prev = gamma;
   state_.last_iterations = 1;
   state_.last_converged = true;
+  state_.last_residual = 0.0;
+  state_.last_fallback = false;
   if (!has_wake || params_.near_wake == NearWake::kLagged) {
     // impulsive start (no bound ring yet), or the bound ring at the previous step's Gamma: one
     // explicit pass
@@ -396,12 +429,50 @@ void VortexModel::evaluate_loads() {
     const CirculationMap G = [&](const Eigen::VectorXd& g, std::vector<Eigen::RowVector3d>* d) {
       return evaluate_circulation(g, u0, A, kin, d);
     };
+    const double jump_scale = params_.max_circulation_jump * params_.chord * cl_max_;
+    const CirculationBounds physical = [&](const Eigen::VectorXd& g, const Eigen::VectorXd& Gg) {
+      if (speed_ratio(g, nullptr) > params_.max_speed_ratio) return false;
+      return ((Gg - gamma_prev).cwiseAbs().array() <= jump_scale * v_ref.array()).all();
+    };
     const CirculationSolution sol =
-        solve_circulation(gamma, A, G, params_.iterations, params_.iteration_tolerance);
-    gamma = sol.gamma;  // the loads hold the evaluation at the final iterate
-    state_.last_iterations = sol.iterations;
-    state_.last_converged = sol.converged;
+        solve_circulation(gamma, A, G, params_.iterations, params_.iteration_tolerance, physical);
+    if (sol.restarted) ++state_.circulation_restarts;
+    if (sol.admissible && (sol.converged || sol.residual <= params_.max_unconverged_residual)) {
+      gamma = sol.gamma;  // the loads hold the evaluation at the final iterate
+      state_.last_iterations = sol.iterations;
+      state_.last_converged = sol.converged;
+      state_.last_residual = sol.residual;
+      state_.circulation_residual_max = std::max(state_.circulation_residual_max, sol.residual);
+      if (!sol.converged) ++state_.circulation_unconverged;
+    } else {
+      // A root (or iterate) outside the physical bounds: this step takes the lagged near wake,
+      // the bound ring at the previous step's Gamma, one explicit pass (as NearWake::kLagged).
+      gamma = evaluate_circulation(gamma_prev, u0, A, kin, nullptr);
+      state_.last_iterations = sol.iterations;
+      state_.last_converged = false;
+      state_.last_residual = sol.residual;  // of the rejected solve
+      state_.last_fallback = true;
+      ++state_.circulation_fallbacks;
+      std::size_t k = 0;
+      const double q = speed_ratio(gamma_prev, &k);
+      if (q > params_.max_speed_ratio) {
+        throw NumericalError(
+            "free-vortex wake: relative speed " +
+            format_number(q * v_ref(static_cast<Eigen::Index>(k))) + " m/s at blade " +
+            std::to_string(k / ne + 1) + ", element " + std::to_string(k % ne + 1) + ", t = " +
+            format_number(state_.t) + " s exceeds " + format_number(params_.max_speed_ratio) +
+            " (Omega r + U_inf) even with the lagged near wake: the wake diverged");
+      }
+    }
   }
+  // the relative speed of the flow the loads were evaluated with
+  state_.last_speed_ratio = 0.0;
+  for (std::size_t k = 0; k < nel; ++k) {
+    const Eigen::Vector3d w = kin[k].u_kin_in + state_.loads[k / ne][k % ne].u_induced;
+    state_.last_speed_ratio =
+        std::max(state_.last_speed_ratio, w.norm() / v_ref(static_cast<Eigen::Index>(k)));
+  }
+  state_.speed_ratio_max = std::max(state_.speed_ratio_max, state_.last_speed_ratio);
 
   // Loads.
   const double u_ref = op_.wind.reference_speed();

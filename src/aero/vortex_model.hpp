@@ -25,6 +25,10 @@
 /// (the older wake's influence is computed once; the bound rings' is linear in Gamma_B, a small
 /// dense influence matrix; G's Jacobian comes from the table's lift slope), with step halving.
 /// NearWake::kLagged takes the bound ring at the previous step's Gamma_B (one pass, explicit).
+/// The Newton iterates are kept within physical bounds (AeroParams::max_speed_ratio,
+/// max_circulation_jump): a solve that ends outside them (a second, non-physical root of the
+/// table's closure) is rejected and that step takes the lagged near wake; the steps so treated
+/// are counted (circulation_fallbacks) next to the solve's residual and iteration count.
 ///
 /// Vortex core: Vatistas n = 2 (aero/biot_savart.hpp) with a core radius that grows with filament
 /// age by turbulent diffusion (Lamb-Oseen with eddy-viscosity factor delta):
@@ -115,6 +119,23 @@ class VortexModel {
   /// Whether the last step's Gamma_B iteration met AeroParams::iteration_tolerance (always true
   /// for the explicit passes: kLagged, the impulsive start).
   bool last_converged() const { return state_.last_converged; }
+  /// The last step's max |Gamma - G(Gamma)| / max |G| (0 for an explicit pass; that of the
+  /// rejected solve after a fallback).
+  double last_residual() const { return state_.last_residual; }
+  /// Whether the last step's solve left the physical bounds (AeroParams::max_speed_ratio,
+  /// max_circulation_jump) and the step took the lagged near wake instead.
+  bool last_fallback() const { return state_.last_fallback; }
+  /// Steps since the start whose iterated near wake was rejected for the lagged one.
+  long circulation_fallbacks() const { return state_.circulation_fallbacks; }
+  /// Steps since the start whose solve returned the result of its restart from the lagged value
+  /// (accepted or, outside the bounds, not).
+  long circulation_restarts() const { return state_.circulation_restarts; }
+  /// Steps since the start whose solve was accepted (within the bounds) unconverged.
+  long circulation_unconverged() const { return state_.circulation_unconverged; }
+  /// Worst relative residual of the accepted solves since the start.
+  double circulation_residual_max() const { return state_.circulation_residual_max; }
+  /// Worst |UR_k| / (Omega r_k + U_inf(z_k)) of the loads since the start.
+  double speed_ratio_max() const { return state_.speed_ratio_max; }
 
  private:
   /// Load points of this step: the NB (NE + 1) blade nodes, then (kMidpoint) the NB NE element
@@ -154,6 +175,7 @@ class VortexModel {
   std::vector<double> s_node_;               ///< arc length of the NE + 1 nodes [m]
   std::vector<double> phase_;                ///< 2 pi (BN - 1) / NB per blade [rad]
   double area_ = 0.0;                        ///< A_F [m^2]
+  double cl_max_ = 0.0;                      ///< max |CL| of the table (the bounds' scale) [-]
   std::vector<BladeDeflection> deflection_;  ///< empty: rigid
   WakeState state_;
 

@@ -62,13 +62,21 @@ struct WakeState {
   double torque = 0.0;                          ///< Q = sum r F_T [N m]
   int last_iterations = 0;                      ///< passes of the Gamma_B solve [-]
   bool last_converged = true;                   ///< the Gamma_B solve met its tolerance (kIterate)
+  double last_residual = 0.0;     ///< its max |Gamma - G(Gamma)| / max |G| (0: explicit pass) [-]
+  bool last_fallback = false;     ///< the solve left the physical bounds: lagged near wake used
+  double last_speed_ratio = 0.0;  ///< max over elements of |UR_k| / (Omega r_k + U_inf(z_k)) [-]
   double circulation_residual = 0.0;  ///< Kelvin check, see VortexModel::circulation_residual()
   std::size_t filaments = 0;          ///< filaments used (far field + near set) [-]
 
   // Counters since the start.
-  double interactions = 0.0;  ///< filament-point interactions evaluated [-]
-  long re_clamped_low = 0;    ///< element evaluations below the table's Re range [-]
-  long re_clamped_high = 0;   ///< above it [-]
+  double interactions = 0.0;              ///< filament-point interactions evaluated [-]
+  long re_clamped_low = 0;                ///< element evaluations below the table's Re range [-]
+  long re_clamped_high = 0;               ///< above it [-]
+  long circulation_fallbacks = 0;         ///< steps whose Newton solve was rejected (kIterate) [-]
+  long circulation_restarts = 0;          ///< steps whose solve restarted from the lagged value [-]
+  long circulation_unconverged = 0;       ///< steps accepted without meeting the tolerance [-]
+  double circulation_residual_max = 0.0;  ///< worst last_residual of the accepted solves [-]
+  double speed_ratio_max = 0.0;           ///< worst last_speed_ratio [-]
 };
 
 /// Net strength of the spanwise filament of row k, element e [m^2/s] (see the file comment).

@@ -97,6 +97,7 @@ AeroelasticRun run_aeroelastic(const beam::BeamModel& model, const AeroelasticSe
       run.profiles.push_back(std::move(sp));
     }
   };
+  int iterations_max = 0;
   for (long k = 0; k < steps; ++k) {
     if (stop && stop->load()) {
       run.partial = true;
@@ -108,6 +109,10 @@ AeroelasticRun run_aeroelastic(const beam::BeamModel& model, const AeroelasticSe
     rec.azimuth_deg = core::rad_to_deg(sim.azimuth());
     rec.torque = sim.aero().torque();
     rec.cp = aero::power_coefficient(op.omega * rec.torque, rho, area, wind_speed);
+    rec.iterations = sim.aero().last_iterations();
+    rec.residual = sim.aero().last_residual();
+    rec.fallback = sim.aero().last_fallback();
+    iterations_max = std::max(iterations_max, rec.iterations);
     for (int b = 0; b < rs.params.blades; ++b) {
       BladeRecord br;
       // state after the substeps belongs to t + dt; the loads to t: report both at t + dt's
@@ -176,6 +181,7 @@ AeroelasticRun run_aeroelastic(const beam::BeamModel& model, const AeroelasticSe
   if (run.profiles.empty() && !run.records.empty()) take_profiles(run.records.back().azimuth_deg);
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   run.interactions = sim.aero().interactions();
+  run.solve = solve_stats(sim.aero(), iterations_max);
   run.structure_seconds = sim.structure_seconds();
 
   // Per-revolution statistics (blade 1).
@@ -318,6 +324,8 @@ void write_aeroelastic_study(const io::Case& c, const beam::BeamModel& model,
         h.push_back(tag.str() + "stress_te_pa");
       }
     }
+    for (const char* q : {"circulation_iterations", "circulation_residual", "near_wake_fallback"})
+      h.push_back(q);
     io::CsvWriter csv(out.file("history.csv"), h);
     for (const auto& run : runs) {
       for (const auto& r : run.records) {
@@ -348,6 +356,9 @@ void write_aeroelastic_study(const io::Case& c, const beam::BeamModel& model,
             num(b.station_stress_te[i]);
           }
         }
+        num(r.iterations);
+        num(r.residual);
+        num(r.fallback ? 1 : 0);
         csv.cells(cells);
       }
     }
@@ -429,7 +440,13 @@ void write_aeroelastic_study(const io::Case& c, const beam::BeamModel& model,
   double seconds = 0.0;
   bool partial = false;
   std::vector<FatiguePoint> fatigue;
+  long fallbacks = 0;
+  double residual_max = 0.0;
+  std::vector<std::pair<double, SolveStats>> stats;
   for (const auto& r : runs) {
+    fallbacks += r.solve.fallbacks;
+    residual_max = std::max(residual_max, r.solve.residual_max);
+    stats.emplace_back(r.tsr, r.solve);
     if (c.fatigue.enabled) fatigue.push_back(fatigue_point(r, s, c.fatigue));
     seconds += r.seconds;
     partial = partial || r.partial;
@@ -452,6 +469,7 @@ void write_aeroelastic_study(const io::Case& c, const beam::BeamModel& model,
                       {"run_time_s", r.seconds},
                       {"structure_time_s", r.structure_seconds},
                       {"interactions", r.interactions},
+                      {"circulation_solve", to_json(r.solve)},
                       {"snapshots", r.snapshots}});
     if (c.fatigue.enabled) {
       nlohmann::json st = nlohmann::json::array();
@@ -475,6 +493,8 @@ void write_aeroelastic_study(const io::Case& c, const beam::BeamModel& model,
                       {"amplitudes_settled_after_revs", main.amplitudes_settled_after_revs},
                       {"root", "bottom hub attachment (s = blade length)"},
                       {"transient_revs_excluded", s.transient_revs},
+                      {"near_wake_fallbacks", fallbacks},
+                      {"circulation_residual_max", residual_max},
                       {"structure",
                        {{"mesh_elements", model.elements()},
                         {"substeps", s.coupling.substeps},
@@ -489,6 +509,7 @@ void write_aeroelastic_study(const io::Case& c, const beam::BeamModel& model,
   std::vector<std::string> scripts;
   if (c.fatigue.enabled) write_fatigue(c.fatigue, fatigue, out, j, plot, scripts, c.name);
   io::write_json(out.file("summary.json"), j);
+  warn_fallbacks(stats, log);
   if (plot) {
     const std::string history_script = out.file("displacement.gp");
     scripts.push_back(history_script);

@@ -52,6 +52,9 @@ struct BladeRecord {
 };
 struct AeroelasticRecord {
   double time = 0.0, azimuth_deg = 0.0, torque = 0.0, cp = 0.0;
+  int iterations = 1;     ///< passes of the step's circulation solve [-]
+  double residual = 0.0;  ///< its max |Gamma - G(Gamma)| / max |G| (0: explicit) [-]
+  bool fallback = false;  ///< the solve was rejected: the lagged near wake was used
   std::vector<BladeRecord> blades;
 };
 struct StressProfile {  ///< along the blade at one azimuth
@@ -82,6 +85,7 @@ struct AeroelasticRun {
   double root_stress_ea_mean = 0.0;  ///< [Pa]
   double beta = 0.0, omega_ref = 0.0;
   double seconds = 0.0, interactions = 0.0;
+  SolveStats solve;                ///< the circulation solve over the run
   double structure_seconds = 0.0;  ///< of `seconds`: loads, Newmark substeps and feedback [s]
 };
 

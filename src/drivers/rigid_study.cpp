@@ -72,6 +72,7 @@ RigidRun run_rigid(const RigidSettings& s, const core::OperatingPoint& op, io::S
   const long last_rev_begin = op.omega > 0.0 ? steps - s.steps_per_rev : 0;
   double sum_torque = 0.0;
   long n_avg = 0;
+  int iterations_max = 0;
   for (long n = 0; n < steps; ++n) {
     model.step();
     StepRecord r;
@@ -80,6 +81,10 @@ RigidRun run_rigid(const RigidSettings& s, const core::OperatingPoint& op, io::S
     r.torque = model.torque();
     r.power = model.power();
     r.cp = aero::power_coefficient(r.power, rho, area, wind_speed);
+    r.iterations = model.last_iterations();
+    r.residual = model.last_residual();
+    r.fallback = model.last_fallback();
+    iterations_max = std::max(iterations_max, r.iterations);
     run.steps.push_back(r);
     if (n >= last_rev_begin) {
       sum_torque += r.torque;
@@ -120,7 +125,40 @@ RigidRun run_rigid(const RigidSettings& s, const core::OperatingPoint& op, io::S
   run.re_clamped_low = model.re_clamped_low();
   run.re_clamped_high = model.re_clamped_high();
   run.final_wake_nodes = model.wake_nodes();
+  run.solve = solve_stats(model, iterations_max);
   return run;
+}
+
+SolveStats solve_stats(const aero::VortexModel& m, int iterations_max) {
+  SolveStats s;
+  s.fallbacks = m.circulation_fallbacks();
+  s.restarts = m.circulation_restarts();
+  s.unconverged = m.circulation_unconverged();
+  s.residual_max = m.circulation_residual_max();
+  s.speed_ratio_max = m.speed_ratio_max();
+  s.iterations_max = iterations_max;
+  return s;
+}
+
+nlohmann::json to_json(const SolveStats& s) {
+  return {{"near_wake_fallbacks", s.fallbacks}, {"restarts", s.restarts},
+          {"unconverged_steps", s.unconverged}, {"residual_max", s.residual_max},
+          {"iterations_max", s.iterations_max}, {"speed_ratio_max", s.speed_ratio_max}};
+}
+
+void warn_fallbacks(const std::vector<std::pair<double, SolveStats>>& runs, std::ostream& log) {
+  long total = 0;
+  std::ostringstream where;
+  for (const auto& [tsr, st] : runs) {
+    if (st.fallbacks == 0) continue;
+    where << (total == 0 ? "" : ", ") << st.fallbacks << " at TSR " << format_number(tsr);
+    total += st.fallbacks;
+  }
+  if (total == 0) return;
+  log << "vawt-transient: warning: " << total
+      << " step(s) rejected the iterated near-wake circulation (outside the physical bounds on "
+         "|UR| and on the change of circulation) and took the lagged near wake instead ("
+      << where.str() << "); see circulation_solve in summary.json\n";
 }
 
 namespace {
@@ -177,10 +215,12 @@ void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vec
                        io::Staging& out, bool plot, std::ostream& log) {
   {
     io::CsvWriter csv(out.file("performance.csv"),
-                      {"tsr", "time_s", "azimuth_deg", "torque_nm", "power_w", "cp"});
+                      {"tsr", "time_s", "azimuth_deg", "torque_nm", "power_w", "cp",
+                       "circulation_iterations", "circulation_residual", "near_wake_fallback"});
     for (const auto& r : runs) {
       for (const auto& st : r.steps)
-        csv.row(r.tsr, st.time, st.azimuth_deg, st.torque, st.power, st.cp);
+        csv.row(r.tsr, st.time, st.azimuth_deg, st.torque, st.power, st.cp, st.iterations,
+                st.residual, st.fallback ? 1 : 0);
     }
     csv.close();
   }
@@ -244,11 +284,20 @@ void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vec
                       {"re_clamped_below", r.re_clamped_low},
                       {"re_clamped_above", r.re_clamped_high},
                       {"kelvin_residual_max", r.max_kelvin_residual},
+                      {"circulation_solve", to_json(r.solve)},
                       {"wake_nodes", r.final_wake_nodes},
                       {"snapshots", r.snapshots}});
   }
   const RigidRun& last = runs.back();
   const auto& p = s.params;
+  long fallbacks = 0;
+  double residual_max = 0.0;
+  std::vector<std::pair<double, SolveStats>> stats;
+  for (const auto& r : runs) {
+    fallbacks += r.solve.fallbacks;
+    residual_max = std::max(residual_max, r.solve.residual_max);
+    stats.emplace_back(r.tsr, r.solve);
+  }
   nlohmann::json j = {
       {"case", c.name},
       {"config", c.config_path},
@@ -261,6 +310,8 @@ void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vec
       {"run_time_s", seconds},
       {"interactions", interactions},
       {"interactions_per_s", seconds > 0.0 ? interactions / seconds : 0.0},
+      {"near_wake_fallbacks", fallbacks},
+      {"circulation_residual_max", residual_max},
       {"model",
        {{"blades", p.blades},
         {"elements", p.elements},
@@ -278,6 +329,7 @@ void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vec
         {"steps_per_rev", c.transient.steps_per_rev}}},
       {"points", points}};
   io::write_json(out.file("summary.json"), j);
+  warn_fallbacks(stats, log);
   if (plot) {
     std::vector<std::string> scripts;
     scripts.push_back(out.file("torque.gp"));

@@ -13,7 +13,9 @@
 ///   vawt::drivers::RigidRun run = vawt::drivers::run_rigid(rs, vawt::io::operating_point(c, u),
 ///   &out);
 #include <iosfwd>
+#include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "aero/vortex_model.hpp"
@@ -39,7 +41,30 @@ RigidSettings rigid_settings(const io::Case& c);
 
 struct StepRecord {
   double time = 0.0, azimuth_deg = 0.0, torque = 0.0, power = 0.0, cp = 0.0;
+  int iterations = 1;     ///< passes of the step's circulation solve [-]
+  double residual = 0.0;  ///< its max |Gamma - G(Gamma)| / max |G| (0: explicit) [-]
+  bool fallback = false;  ///< the solve was rejected (residual: its): the lagged near wake used
 };
+
+/// The circulation solve's record over a run (aero::VortexModel's counters): what a reader of
+/// the outputs needs to trust the loads.
+struct SolveStats {
+  long fallbacks = 0;            ///< steps that took the lagged near wake [-]
+  long restarts = 0;             ///< steps whose solve returned its restart's result [-]
+  long unconverged = 0;          ///< steps accepted without meeting the tolerance [-]
+  double residual_max = 0.0;     ///< worst relative residual of the accepted solves [-]
+  double speed_ratio_max = 0.0;  ///< worst |UR| / (Omega r + U_inf) [-]
+  int iterations_max = 0;        ///< most passes in a step [-]
+};
+
+/// The model's counters and the worst pass count of the steps recorded.
+SolveStats solve_stats(const aero::VortexModel& m, int iterations_max);
+
+/// The summary.json entry of a run's SolveStats.
+nlohmann::json to_json(const SolveStats& s);
+
+/// One warning line on `log` when any step of `runs` fell back (the runs' TSRs named).
+void warn_fallbacks(const std::vector<std::pair<double, SolveStats>>& runs, std::ostream& log);
 struct StationRecord {
   double time = 0.0, azimuth_deg = 0.0;
   int blade = 0;
@@ -64,6 +89,7 @@ struct RigidRun {
   long re_clamped_low = 0, re_clamped_high = 0;
   double max_kelvin_residual = 0.0;
   std::size_t final_wake_nodes = 0;
+  SolveStats solve;  ///< the circulation solve over the run
 };
 
 /// Runs one operating point (io::operating_point). Snapshots go into `out` (may be null).

@@ -153,3 +153,49 @@ TEST(Setup, WakeModelInvariantsAreCheckedBeforeAnythingIsBuilt) {
   EXPECT_NE(input_error([&] { (void)drivers::rigid_settings(c); }).find("wind speed"),
             std::string::npos);
 }
+
+TEST(RigidRun, Vdart3AtTenElementsKeepsToThePhysicalRoot) {
+  // Issue 10 item 1: `vawt-transient configs/vdart3.yaml --rigid --elements 10` once ended a
+  // step's near-wake Newton solve on a non-physical root (a hub element at 764 m/s, alpha
+  // -141 deg): CP 7.24 at that step, 0.58 for its revolution. With the bounds every revolution
+  // after the first must read like its neighbours. The band 0.3-0.55: the lagged near wake (no
+  // iteration at all) gives 0.547, 0.457 for revolutions 2 and 3 of this case, the bounded
+  // iterated one 0.522, 0.426 (measured, 40 steps per revolution), and SPEC §3 expects the two
+  // within about 1 % once settled; a non-physical root moves a revolution's CP by 0.15 or more.
+  // Three revolutions (the first fallback comes in the first): a few seconds.
+  io::LoadOptions lo;
+  lo.data_dir = test::shared_path("data");
+  io::Case c = io::load_case(test::source_path("configs/vdart3.yaml"), lo);
+  io::Overrides o;
+  o.aero_elements = 10;
+  o.revs = 3;
+  o.rigid = true;
+  io::apply_overrides(c, o);
+  drivers::RigidSettings s = drivers::rigid_settings(c);
+  s.progress = false;
+  const drivers::RigidRun run =
+      drivers::run_rigid(s, io::operating_point(c, c.wind_speeds[0]), nullptr);
+  const auto spr = static_cast<std::size_t>(s.steps_per_rev);
+  ASSERT_EQ(run.steps.size(), 3 * spr);
+  const double q =
+      0.5 * s.params.air_density * s.params.path->swept_area() * std::pow(run.wind_speed, 3);
+  for (std::size_t rev = 1; rev < 3; ++rev) {
+    double p = 0.0;
+    for (std::size_t k = rev * spr; k < (rev + 1) * spr; ++k)
+      p += run.steps[k].power;
+    const double cp = p / static_cast<double>(spr) / q;
+    EXPECT_GT(cp, 0.3) << "revolution " << rev + 1;
+    EXPECT_LT(cp, 0.55) << "revolution " << rev + 1;
+  }
+  // every step's CP stays physical (the bad root read 7.24; a 2-bladed rotor at TSR 5 peaks near
+  // 1 at this size)
+  for (const auto& st : run.steps)
+    EXPECT_LT(std::abs(st.cp), 2.0) << "at t = " << st.time << " s";
+  // the rejected solves are counted, not hidden, and the loads used stay within the bound
+  EXPECT_GT(run.solve.fallbacks, 0);
+  EXPECT_LE(run.solve.speed_ratio_max, s.params.max_speed_ratio);
+  long flagged = 0;
+  for (const auto& st : run.steps)
+    flagged += st.fallback ? 1 : 0;
+  EXPECT_EQ(flagged, run.solve.fallbacks);
+}

@@ -12,7 +12,8 @@ mkdir -p "$(dirname "$out")"
 for f in performance.csv elements.csv revolutions.csv power_curve.csv summary.json; do
   [ -s "$out/$f" ] || { echo "missing $f"; exit 1; }
 done
-head -1 "$out/performance.csv" | grep -qx 'tsr,time_s,azimuth_deg,torque_nm,power_w,cp' ||
+head -1 "$out/performance.csv" |
+  grep -qx 'tsr,time_s,azimuth_deg,torque_nm,power_w,cp,circulation_iterations,circulation_residual,near_wake_fallback' ||
   { echo "performance.csv header: $(head -1 "$out/performance.csv")"; exit 1; }
 head -1 "$out/power_curve.csv" | grep -qx 'tsr,wind_speed_mps,cp,cq' || { echo "power_curve header"; exit 1; }
 [ "$(wc -l <"$out/revolutions.csv")" -eq 3 ] || { echo "revolutions.csv: expected 2 revolutions"; exit 1; }
@@ -21,7 +22,9 @@ python3 - "$out/summary.json" <<'PY'
 import json, sys, math
 s = json.load(open(sys.argv[1]))
 assert math.isfinite(s["cp"]) and s["tsr"] > 0, s
-print("ok:", s["case"], "cp", round(s["cp"], 4), "tsr", round(s["tsr"], 3))
+assert s["near_wake_fallbacks"] >= 0 and math.isfinite(s["circulation_residual_max"]), s
+print("ok:", s["case"], "cp", round(s["cp"], 4), "tsr", round(s["tsr"], 3),
+      "near-wake fallbacks", s["near_wake_fallbacks"])
 PY
 if command -v gnuplot >/dev/null; then
   [ -s "$out/torque.png" ] && [ -s "$out/elements.png" ] || { echo "plots missing"; exit 1; }
