@@ -446,7 +446,7 @@ AeroConfig read_aero(const std::optional<Node>& a, const Case& c) {
 WindConfig read_wind(const std::optional<Node>& w) {
   WindConfig out;
   if (!w) return out;
-  w->expect_keys({"wind_speed_mps", "wind_speed_mph", "tsr"});
+  w->expect_keys({"wind_speed_mps", "wind_speed_mph", "tsr", "ground_clearance_m", "shear"});
   const int given = (w->has("wind_speed_mps") ? 1 : 0) + (w->has("wind_speed_mph") ? 1 : 0) +
                     (w->has("tsr") ? 1 : 0);
   if (given != 1) {
@@ -460,6 +460,39 @@ WindConfig read_wind(const std::optional<Node>& w) {
   if (w->has("wind_speed_mph")) {
     out.wind_speed_mps =
         core::mph_to_mps(w->positive("wind_speed_mph", "a wind speed in mph (> 0)"));
+  }
+  out.ground_clearance_m = w->non_negative_or(
+      "ground_clearance_m", 0.0, "the bottom hub's height above the ground in m (>= 0)");
+  if (const auto sh = w->optional_child("shear")) {
+    using Law = core::WindProfile::Law;
+    WindShearConfig& c = out.shear;
+    const std::string law = sh->choice_or("law", "uniform", {"uniform", "power", "log"});
+    c.law = law == "power" ? Law::kPower : law == "log" ? Law::kLog : Law::kUniform;
+    if (c.law == Law::kPower) {
+      sh->expect_keys({"law", "exponent", "reference_height_m"});
+      c.exponent = sh->number("exponent", "a power-law exponent alpha >= 0 (e.g. 0.14)");
+      if (!(c.exponent >= 0.0)) {
+        throw InputError(sh->path() + ".exponent", format_number(c.exponent),
+                         "a power-law exponent alpha >= 0 (e.g. 0.14)");
+      }
+    } else if (c.law == Law::kLog) {
+      sh->expect_keys({"law", "roughness_length_m", "reference_height_m"});
+      c.roughness_length_m =
+          sh->positive("roughness_length_m", "a roughness length z0 in m (> 0, e.g. 0.03)");
+    } else {
+      sh->expect_keys({"law"});
+    }
+    if (c.law != Law::kUniform) {
+      c.reference_height_m = sh->positive_or("reference_height_m", 0.0,
+                                             "a reference height above the ground in m (> 0)");
+      if (c.law == Law::kLog && sh->has("reference_height_m") &&
+          !(c.reference_height_m > c.roughness_length_m)) {
+        throw InputError(sh->path() + ".reference_height_m", format_number(c.reference_height_m),
+                         "a reference height above the roughness length " +
+                             format_number(c.roughness_length_m) + " m");
+      }
+    }
+    sh->finish();
   }
   w->finish();
   return out;
@@ -629,8 +662,29 @@ double rotor_speed(const Case& c) {
 
 core::OperatingPoint operating_point(const Case& c, double wind_speed) {
   const double omega = rotor_speed(c);
+  const WindShearConfig& sh = c.wind.shear;
+  core::WindProfile wind(wind_speed);
+  if (sh.law != core::WindProfile::Law::kUniform) {
+    // default reference height: the equator (mid-height of the axis) above the ground
+    const double h_ref = sh.reference_height_m > 0.0
+                             ? sh.reference_height_m
+                             : c.wind.ground_clearance_m + 0.5 * c.path->height();
+    if (sh.law == core::WindProfile::Law::kPower) {
+      wind =
+          core::WindProfile::power_law(wind_speed, h_ref, sh.exponent, c.wind.ground_clearance_m);
+    } else {
+      if (!(h_ref > sh.roughness_length_m)) {
+        throw InputError(c.config_path + ": wind.shear.roughness_length_m",
+                         format_number(sh.roughness_length_m),
+                         "a roughness length below the reference height " + format_number(h_ref) +
+                             " m (the equator's above the ground)");
+      }
+      wind = core::WindProfile::log_law(wind_speed, h_ref, sh.roughness_length_m,
+                                        c.wind.ground_clearance_m);
+    }
+  }
   return {
-      omega, wind_speed,
+      omega, wind,
       omega > 0.0 ? core::time_step(omega, c.transient.steps_per_rev) : c.transient.time_step_s};
 }
 

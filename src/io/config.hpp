@@ -62,10 +62,21 @@ struct AeroConfig {
   double airfoil_reynolds = 0.0;  ///< Re of a single-table file (aero.airfoil_reynolds; 0: none)
 };
 
-/// Free stream (config section "wind"): a wind speed or a tip-speed ratio at the rotor speed.
+/// Vertical wind shear (config wind.shear; core::WindProfile has the laws).
+struct WindShearConfig {
+  core::WindProfile::Law law = core::WindProfile::Law::kUniform;  ///< wind.shear.law
+  double exponent = 0.0;            ///< power-law alpha [-] (wind.shear.exponent)
+  double roughness_length_m = 0.0;  ///< log-law z0 [m] (wind.shear.roughness_length_m)
+  double reference_height_m = 0.0;  ///< height of U_ref above the ground [m]; 0: the equator
+};
+
+/// Free stream (config section "wind"): a wind speed or a tip-speed ratio at the rotor speed, at
+/// the reference height of an optional shear profile.
 struct WindConfig {
-  double wind_speed_mps = 0.0;  ///< U_inf [m/s]; 0 if given as tsr
-  double tsr = 0.0;             ///< R Omega / U_inf [-]; 0 if given as a speed
+  double wind_speed_mps = 0.0;      ///< U_inf [m/s]; 0 if given as tsr
+  double tsr = 0.0;                 ///< R Omega / U_inf [-]; 0 if given as a speed
+  double ground_clearance_m = 0.0;  ///< bottom hub above the ground [m] (wind.ground_clearance_m)
+  WindShearConfig shear;            ///< wind.shear (uniform when absent)
 };
 
 /// Time marching (config section "transient").
@@ -167,7 +178,8 @@ std::vector<double> parse_list(const std::string& text, const std::string& flag)
 
 /// The rotor speed Omega [rad/s] of the case (rotor.rotor_speed_rpm).
 double rotor_speed(const Case& c);
-/// The operating point at one of the case's wind speeds [m/s]: Omega, the wind, and the time
+/// The operating point at one of the case's wind speeds [m/s] (U_ref of the shear profile, at its
+/// reference height; the equator's by default): Omega, the wind profile, and the time
 /// step, 2 pi / (Omega steps_per_rev) for a rotating rotor or transient.time_step_s at rest.
 core::OperatingPoint operating_point(const Case& c, double wind_speed);
 /// Aerodynamic steps of a run: revs x steps_per_rev, or ceil(duration / time step) at rest.

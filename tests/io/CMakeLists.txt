@@ -1,1 +1,1 @@
-vawt_test(io unit SOURCES unit_config.cpp DEPS vawt::io)
+vawt_test(io unit SOURCES unit_config.cpp unit_wind_shear.cpp DEPS vawt::io)

@@ -82,3 +82,8 @@ add_test(NAME tools.optimize.verify_top
                  ${PROJECT_SOURCE_DIR}/configs/optimize-17m.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/verify-top)
 set_tests_properties(tools.optimize.verify_top PROPERTIES LABELS "verification;tools" TIMEOUT 300)
+
+add_test(NAME tools.errors.vawt-transient.shear
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs_shear.sh $<TARGET_FILE:vawt-transient>
+                 ${PROJECT_SOURCE_DIR}/configs/vdart3.yaml ${CMAKE_CURRENT_BINARY_DIR}/bad-shear)
+set_tests_properties(tools.errors.vawt-transient.shear PROPERTIES LABELS "unit;tools" TIMEOUT 120)
