@@ -87,3 +87,8 @@ add_test(NAME tools.readme_commands
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/readme_commands.sh ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/readme)
 set_tests_properties(tools.readme_commands PROPERTIES LABELS "smoke;tools" TIMEOUT 300)
+
+add_test(NAME tools.errors.vawt-transient.shear
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs_shear.sh $<TARGET_FILE:vawt-transient>
+                 ${PROJECT_SOURCE_DIR}/configs/vdart3.yaml ${CMAKE_CURRENT_BINARY_DIR}/bad-shear)
+set_tests_properties(tools.errors.vawt-transient.shear PROPERTIES LABELS "unit;tools" TIMEOUT 120)
