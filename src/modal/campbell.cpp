@@ -180,6 +180,7 @@ CampbellResult campbell_sweep(const beam::BeamModel& model, const CampbellSettin
       t.omega.push_back(m.omega);
       t.damping.push_back(m.damping_ratio);
       t.confidence.push_back(conf[static_cast<std::size_t>(j)]);
+      t.kind.push_back(m.kind);
       t.label.push_back(labels[static_cast<std::size_t>(k)]
                               [static_cast<std::size_t>(pick[static_cast<std::size_t>(j)])]);
       prev[static_cast<std::size_t>(j)] = m.shape;

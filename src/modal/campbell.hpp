@@ -30,6 +30,7 @@ struct TrackedMode {
   std::vector<double> damping;     ///< damping ratio per speed [-]
   std::vector<double> confidence;  ///< MAC with the previous speed's shape (1 at the first) [-]
   std::vector<std::string> label;  ///< label per speed
+  std::vector<ModeKind> kind;      ///< oscillatory, divergence or flutter per speed
 };
 
 struct CampbellResult {
@@ -39,7 +40,10 @@ struct CampbellResult {
 };
 
 /// Runs the sweep. Results do not depend on the thread count (each speed is solved independently
-/// and deterministically; tracking runs serially afterwards).
+/// and deterministically; tracking runs serially afterwards). A speed where fewer modes converge
+/// than tracked, or where an eigenpair fails its residual check, throws core::NumericalError
+/// naming the speed; unstable modes (divergence, flutter) are kept and marked in
+/// TrackedMode::kind.
 CampbellResult campbell_sweep(const beam::BeamModel& model, const CampbellSettings& settings);
 
 /// Mass-weighted MAC of two shapes (full 6(N+1) node vectors) [-].

@@ -17,6 +17,19 @@
 /// Output: omega = |Im lambda| [rad/s], damping ratio -Re lambda/|lambda| [-], and the complex mode
 /// shape yD at every node, scaled so that its largest translation is 1 with phase 0.
 ///
+/// Validity (README "Validity limits of the eigen engine"). Both engines return the `modes`
+/// eigenvalues nearest the shift in |lambda - sigma| (for a stable rotor, lambda = +-i omega, these
+/// are the lowest frequencies), one member of each conjugate pair. Every mode says what it is:
+/// - ModeKind::oscillatory: |Re lambda| <= kUnstableRatio |lambda|, a vibration mode;
+/// - ModeKind::divergence: a real pair +-a (centrifugal softening has made K indefinite): the
+///   reported omega is 0 and the growth rate is a = |lambda|;
+/// - ModeKind::flutter: a complex quadruple +-a +-i b (two modes merged, gyroscopic flutter).
+/// The undamped system is conservative, so anything but oscillatory means the rotor is unstable at
+/// that speed: the result is valid as an eigenvalue, not as a vibration frequency. Every sparse
+/// eigenpair is checked against the unshifted descriptor equations (Mode::residual, a normwise
+/// backward error, Tisseur 2000); a residual above kResidualLimit, or fewer converged modes than
+/// asked for, throws core::NumericalError naming the speed: never a silent wrong frequency.
+///
 /// Usage:
 ///   vawt::modal::SparseModalSolver solver(model);
 ///   vawt::modal::ModalResult res = solver.solve(omega_rotor, settings);
@@ -31,18 +44,46 @@
 
 namespace vawt::modal {
 
+/// What an eigenvalue describes (see the file comment).
+enum class ModeKind { oscillatory, divergence, flutter };
+
+/// "ok", "divergence" or "flutter" (the status column of campbell.csv).
+const char* to_string(ModeKind kind);
+
+/// |Re lambda| / |lambda| above which a mode counts as unstable [-]. A converged undamped mode has
+/// |Re lambda| of round-off size (below 1e-9 |lambda| measured on the 17-m blade, 0-5000 rpm);
+/// the smallest growth this flags is a time constant of 1e6 periods.
+inline constexpr double kUnstableRatio = 1e-6;
+
+/// Largest accepted normwise backward error of an eigenpair [-] (Tisseur 2000, see
+/// eigen_solver.cpp). Measured: converged pairs up to 1.5e-9 (17-m shell blade, 24 and 120
+/// elements, 0-6000 rpm, sparse and dense), 1e-6 on a blade made a million times stiffer
+/// (compliances of 1e-16 beside unit coupling terms; tests/coupling); pairs of a loose Spectra
+/// tolerance (0.1) up to 2e-6 with frequencies still right to 1e-6; spurious ones (tolerance
+/// 0.5) 0.25. A failed pair makes the sparse engine move its shift and solve again (an eigenvalue
+/// almost at the shift, as at the onset of a divergence, degrades every solve).
+inline constexpr double kResidualLimit = 1e-5;
+
 struct Mode {
   std::complex<double> lambda;  ///< eigenvalue [1/s]
-  double omega = 0.0;           ///< natural frequency |Im lambda| [rad/s]
-  double damping_ratio = 0.0;   ///< -Re lambda / |lambda| [-]
-  Eigen::VectorXcd shape;       ///< yD at all N+1 nodes, size 6(N+1) (zero at the hubs)
+  double omega = 0.0;           ///< natural frequency |Im lambda| [rad/s] (0 for a divergence)
+  double damping_ratio = 0.0;   ///< -Re lambda / |lambda| [-] (negative: growing)
+  ModeKind kind = ModeKind::oscillatory;
+  double residual = 0.0;   ///< backward error of (lambda, shape) in the model's equations [-]
+  Eigen::VectorXcd shape;  ///< yD at all N+1 nodes, size 6(N+1) (zero at the hubs)
 };
 
 struct ModalResult {
   double rotor_speed = 0.0;  ///< Omega [rad/s]
-  std::vector<Mode> modes;   ///< ascending in omega
+  std::vector<Mode> modes;   ///< ascending in |lambda - shift| (in omega when all oscillate
+                             ///< and the shift is 0)
   long operations = 0;       ///< operator applications (saddle-point solves) used [-]
+  /// The first mode that is not oscillatory, or oscillatory if all are (the speed's status).
+  ModeKind status() const;
 };
+
+/// Classifies an eigenvalue of the undamped system (kUnstableRatio).
+ModeKind classify(std::complex<double> lambda);
 
 /// Sparse shift-invert engine. Holds the factorization workspace; reuse one object across rotor
 /// speeds (the symbolic analysis is kept). Not thread-safe: use one per thread.
@@ -54,7 +95,8 @@ class SparseModalSolver {
   SparseModalSolver& operator=(const SparseModalSolver&) = delete;
 
   /// Modes at rotor speed omega_rotor [rad/s]. Throws core::NumericalError if the factorization
-  /// is singular (sigma is an eigenvalue) or Arnoldi does not converge.
+  /// is singular (sigma is an eigenvalue), Arnoldi does not converge, fewer than settings.modes
+  /// modes are found, or an eigenpair's residual exceeds kResidualLimit.
   ModalResult solve(double omega_rotor, const ModalSettings& settings);
 
  private:
@@ -62,7 +104,9 @@ class SparseModalSolver {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Dense reference: condensed K, A = [0 I; -M^-1 K -M^-1 C], Eigen::EigenSolver.
+/// Dense reference: condensed K, A = [0 I; -M^-1 K -M^-1 C], Eigen::EigenSolver. The same
+/// selection (nearest sigma in |lambda - sigma|) and the same residual check as the sparse engine
+/// (on the condensed equations).
 ModalResult solve_dense(const beam::BeamModel& model, double omega_rotor,
                         const ModalSettings& settings);
 
