@@ -6,6 +6,7 @@
 #include <fstream>
 #include <ostream>
 
+#include "core/error.hpp"
 #include "core/frames.hpp"
 #include "core/units.hpp"
 #include "drivers/setup.hpp"
@@ -69,13 +70,13 @@ std::vector<double> signed_component(const Eigen::VectorXcd& shape, int componen
 namespace {
 
 void write_campbell_csv(const ModalStudy& s, const std::string& path) {
-  io::CsvWriter csv(
-      path, {"rpm", "mode", "label", "freq_hz", "freq_rad_s", "damping_ratio", "confidence"});
+  io::CsvWriter csv(path, {"rpm", "mode", "label", "freq_hz", "freq_rad_s", "damping_ratio",
+                           "confidence", "status"});
   for (std::size_t k = 0; k < s.rpm.size(); ++k) {
     for (std::size_t j = 0; j < s.campbell.tracked.size(); ++j) {
       const auto& t = s.campbell.tracked[j];
       csv.row(s.rpm[k], j + 1, t.label[k], t.omega[k] / core::two_pi, t.omega[k], t.damping[k],
-              t.confidence[k]);
+              t.confidence[k], modal::to_string(t.kind[k]));
     }
   }
   csv.close();
@@ -214,8 +215,46 @@ void plot_modes(const io::Case& c, const ModalStudy& s, const std::string& scrip
 
 }  // namespace
 
+std::vector<std::string> modal_warnings(const ModalStudy& s) {
+  std::vector<std::string> out;
+  const modal::ModeKind kinds[2] = {modal::ModeKind::divergence, modal::ModeKind::flutter};
+  for (const modal::ModeKind kind : kinds) {
+    std::vector<double> rpm;
+    for (std::size_t k = 0; k < s.rpm.size(); ++k) {
+      for (const auto& t : s.campbell.tracked) {
+        if (t.kind[k] == kind) {
+          rpm.push_back(s.rpm[k]);
+          break;
+        }
+      }
+    }
+    if (rpm.empty()) continue;
+    std::string speeds = core::format_number(rpm.front());
+    if (rpm.size() > 1) {
+      speeds += (rpm.size() > 2 ? " ... " : ", ") + core::format_number(rpm.back());
+    }
+    out.push_back(std::string(modal::to_string(kind)) + " at " + std::to_string(rpm.size()) +
+                  " of the sweep's speeds (" + speeds + " rpm): " +
+                  (kind == modal::ModeKind::divergence
+                       ? "a real eigenvalue pair (reported as 0 Hz), the centrifugal softening "
+                         "exceeds the stiffness"
+                       : "a complex eigenvalue with a growing part (two modes merged)") +
+                  "; the rotor is unstable there and those rows are growth rates, not vibration "
+                  "frequencies (campbell.csv status column)");
+  }
+  const modal::ModeKind op = s.operating.status();
+  if (op != modal::ModeKind::oscillatory) {
+    out.push_back(std::string(modal::to_string(op)) + " at the operating speed (" +
+                  core::format_number(core::rad_s_to_rpm(s.operating.rotor_speed)) +
+                  " rpm): its modes are not vibration modes (summary.json modes[].status)");
+  }
+  return out;
+}
+
 void write_modal_study(const io::Case& c, const ModalStudy& s, io::Staging& out, bool plot,
                        std::ostream& log) {
+  for (const std::string& w : modal_warnings(s))
+    log << "vawt-modal: warning: " << w << "\n";
   write_campbell_csv(s, out.file("campbell.csv"));
   write_modes_csv(s, out.file("modes.csv"));
   write_resonance_csv(s, out.file("resonance.csv"));
@@ -234,6 +273,7 @@ void write_modal_study(const io::Case& c, const ModalStudy& s, io::Staging& out,
     modes.push_back({{"mode", i + 1},
                      {"label", l.text()},
                      {"freq_hz", m.omega / core::two_pi},
+                     {"status", modal::to_string(m.kind)},
                      {"freq_rad_s", m.omega},
                      {"freq_over_rotor_speed", m.omega / Om},
                      {"damping_ratio", m.damping_ratio},

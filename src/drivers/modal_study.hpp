@@ -11,6 +11,7 @@
 ///   vawt::drivers::write_modal_study(c, study, out, true, std::cerr);
 ///   out.commit();
 #include <iosfwd>
+#include <string>
 #include <vector>
 
 #include "beam/beam_model.hpp"
@@ -39,6 +40,11 @@ ModalStudy run_modal_study(const io::Case& c);
 /// reported on `log`, not fatal).
 void write_modal_study(const io::Case& c, const ModalStudy& s, io::Staging& out, bool plot,
                        std::ostream& log);
+
+/// One line per kind of instability found (divergence, flutter) naming the speeds [rpm], and one
+/// if the operating speed is unstable; empty when every mode oscillates. write_modal_study prints
+/// them on its log as "vawt-modal: warning: ...".
+std::vector<std::string> modal_warnings(const ModalStudy& s);
 
 /// Signed real curve of one component of a complex shape: rotated by the phase of its largest
 /// entry, so a standing (real) mode plots as it is.
