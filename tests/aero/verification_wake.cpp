@@ -34,11 +34,68 @@ double lifting_line_slope(double aspect_ratio, double a0, int terms) {
 
 }  // namespace
 
-TEST(Wake, KelvinBoundPlusShedIsZeroEveryStep) {
-  aero::VortexModel m(test::vdart3(true), test::vdart3_op(40));
-  for (int n = 0; n < 120; ++n) {
+TEST(Wake, KelvinShedVorticityIsMinusTheChangeOfTheLoadsBoundCirculation) {
+  // Kelvin's theorem for the lattice (thesis eq. 3.8; Katz & Plotkin, Low-Speed Aerodynamics,
+  // 2nd ed., §13.8): the vortex shed at each step is minus the change of the bound circulation,
+  // so the whole wake of a column carries minus the current bound circulation. The bound
+  // circulation is taken here independently of the wake's bookkeeping, from each step's loads by
+  // Kutta-Joukowski (Gamma = C c_l |UR| / 2), and compared with what the lattice stores: ring k
+  // must hold the loads' circulation of step k + 1 (wake.hpp), the spanwise filaments of row k
+  // Gamma(k) - Gamma(k + 1), and their sum over the rows -Gamma(now). (The model's own residual,
+  // bound plus shed summed from the same rings, is zero by construction and checked as well.)
+  // A ring written a step late, a row's strength of the wrong sign, rings dropped from the old
+  // wake or bound circulations that are not the loads' all fail here.
+  const aero::AeroParams p = test::vdart3(true);
+  aero::VortexModel m(p, test::vdart3_op(40));
+  const int steps = 120;
+  std::vector<std::vector<std::vector<double>>> history;  // [step][blade][element]
+  for (int n = 0; n < steps; ++n) {
     m.step();
     EXPECT_LT(m.circulation_residual(), 1e-13) << "step " << n;  // round-off of ~240 terms
+    std::vector<std::vector<double>> g;
+    for (const auto& blade : m.loads()) {
+      g.emplace_back();
+      for (const auto& e : blade)
+        g.back().push_back(0.5 * p.chord * e.cl * e.ur);
+    }
+    history.push_back(std::move(g));
+  }
+  double scale = 0.0;  // largest bound circulation of the run
+  for (const auto& h : history) {
+    for (const auto& b : h) {
+      for (double g : b)
+        scale = std::max(scale, std::abs(g));
+    }
+  }
+  ASSERT_GT(scale, 0.0);
+  // The circulations come from the same loads, so they agree to round-off of Gamma itself; the
+  // Newton solve's tolerance (1e-10 of max |Gamma|) bounds any lag between iterate and loads.
+  const double tol = 1e-9 * scale;
+  const auto& state = m.state();
+  for (std::size_t bi = 0; bi < state.blades.size(); ++bi) {
+    const aero::BladeWake& b = state.blades[bi];
+    ASSERT_EQ(b.rows.size(), static_cast<std::size_t>(steps));  // one row per step, none dropped
+    ASSERT_EQ(b.ring.size(), static_cast<std::size_t>(steps - 1));
+    for (std::size_t e = 0; e < b.gamma.size(); ++e) {
+      EXPECT_NEAR(b.gamma[e], history[steps - 1][bi][e], tol) << "bound, blade " << bi;
+      double wake_total = 0.0;
+      for (std::size_t k = 0; k < b.rows.size(); ++k) {
+        const double before = k == 0 ? 0.0 : history[k][bi][e];
+        const double after = k + 1 < b.rows.size() ? history[k + 1][bi][e] : 0.0;
+        if (k + 1 < b.rows.size()) {
+          ASSERT_NEAR(b.ring[k][e], history[k + 1][bi][e], tol) << "ring " << k << ", column " << e;
+        }
+        // row k's spanwise strength: minus the bound change when it was shed. Step 0 has no
+        // wake and no bound filament (impulsive start), so the first circulation in the lattice
+        // is step 1's and the oldest row carries the starting vortex -Gamma(1); the newest row's
+        // back edge, -Gamma_B, belongs to the bound ring (near set).
+        ASSERT_NEAR(aero::shed_strength(b, k, e), before - after, 2 * tol) << "row " << k;
+        wake_total += aero::shed_strength(b, k, e);
+      }
+      // the rows telescope to 0; the bound ring's back edge (-Gamma_B, in the near set) then
+      // leaves the wake with minus the loads' bound circulation, cancelling the bound vortex
+      EXPECT_NEAR(wake_total, 0.0, steps * tol);
+    }
   }
 }
 

@@ -51,6 +51,31 @@ modal::ModalResult solve(const beam::BeamModel& m, double omega, bool coriolis, 
   return solver.solve(omega, ms);
 }
 
+/// Coriolis-off modes at omega: real shapes on the D dofs, M-normalized (columns), and omega^2.
+struct RealModes {
+  Eigen::MatrixXd phi;    ///< nD x n
+  Eigen::VectorXd omega;  ///< [rad/s]
+};
+RealModes real_modes(const beam::BeamModel& m, double omega, int n) {
+  const auto r = solve(m, omega, false, n);
+  RealModes out{Eigen::MatrixXd(m.nD(), n), Eigen::VectorXd(n)};
+  for (int k = 0; k < n; ++k) {
+    const auto& md = r.modes[static_cast<std::size_t>(k)];
+    // normalize_shape made the largest translation 1: a real mode is then real to round-off
+    Eigen::VectorXd x = md.shape.segment(6, m.nD()).real();
+    EXPECT_LT(md.shape.segment(6, m.nD()).imag().norm(), 1e-9 * x.norm());
+    x /= std::sqrt(x.dot(m.M * x));
+    out.phi.col(k) = x;
+    out.omega(k) = md.omega;
+  }
+  return out;
+}
+
+/// Modes used in the perturbation sums below. Measured: with 40 instead of 80 the x_alpha
+/// estimate of mode 1 moves by 6 % (its coupling to high modes through dK decays slowly), the
+/// Coriolis ones by under 0.1 %.
+constexpr int kBasis = 80;
+
 }  // namespace
 
 TEST(Thesis17m, ShippedCalibrationReproducesItsTargets) {
@@ -63,28 +88,100 @@ TEST(Thesis17m, ShippedCalibrationReproducesItsTargets) {
 
 TEST(Thesis17m, CoriolisOn) {
   // Thesis Fig. 2.8: omega1/Omega = 1.78, omega2/Omega = 2.71 (x_alpha = 0, Coriolis on).
-  // Ours: 1.787 (+0.4 %) and 2.698 (-0.4 %).
-  const auto r = solve(calibrated().model, kOmega, true);
+  // Ours: 1.787 (+0.4 %) and 2.698 (-0.4 %). Those windows alone cannot fail on the effect: they
+  // hold the Coriolis-off values too (1.81, 2.73). So the shift itself is checked, against two
+  // independent figures:
+  //  - second-order perturbation of the gyroscopic system (e.g. Meirovitch, Computational
+  //    Methods in Structural Dynamics, 1980, ch. 9; derived from the Schur complement of the
+  //    modal equations (-w^2 + w_k^2) q_k + i w g_kj q_j = 0): in the M-normalized Coriolis-off
+  //    modes, with g_kj = phi_k^T (Omega C1) phi_j (skew),
+  //        omega_k^2 = omega_k0^2 (1 - sum_{j != k} g_kj^2 / (omega_j0^2 - omega_k0^2)),
+  //    error O(g^4) (here g^2 / (omega_j^2 - omega_k^2) < 0.1): the modes above a mode push it
+  //    down, those below push it up. It takes C1 straight from the model and none of the
+  //    state-space engine;
+  //  - the thesis's own two-digit values: shifts of -0.03 and -0.02 (each +-0.01 from rounding).
+  const auto& m = calibrated().model;
+  const auto r = solve(m, kOmega, true);
   EXPECT_REL_NEAR(r.modes[0].omega / kOmega, 1.78, 0.01, "issue: 1 %");
   EXPECT_REL_NEAR(r.modes[1].omega / kOmega, 2.71, 0.015, "issue: 1.5 %");
-  // Coriolis lowers both (thesis: 1.81 -> 1.78, 2.73 -> 2.71)
-  const auto off = solve(calibrated().model, kOmega, false);
-  EXPECT_LT(r.modes[0].omega, off.modes[0].omega);
-  EXPECT_LT(r.modes[1].omega, off.modes[1].omega);
+  const RealModes off = real_modes(m, kOmega, kBasis);
+  const Eigen::MatrixXd g = kOmega * off.phi.transpose() * (m.C1 * off.phi);
+  for (int k = 0; k < 2; ++k) {
+    const double w0 = off.omega(k);
+    double sum = 0.0;
+    for (int j = 0; j < kBasis; ++j) {
+      if (j != k) sum += g(k, j) * g(k, j) / (off.omega(j) * off.omega(j) - w0 * w0);
+    }
+    const double predicted = (w0 * std::sqrt(1.0 - sum) - w0) / kOmega;
+    const double actual = (r.modes[static_cast<std::size_t>(k)].omega - w0) / kOmega;
+    std::cout << "[ Coriolis ] mode " << k + 1 << ": omega/Omega shift " << actual
+              << ", second-order perturbation " << predicted << "\n";
+    EXPECT_LT(actual, -0.01) << "mode " << k + 1;  // the thesis: at least 0.01 down
+    // the O(g^4) remainder: measured 2.9 % (mode 1) and 3.4 % (mode 2)
+    EXPECT_REL_NEAR(actual, predicted, 0.05, "second-order gyroscopic perturbation");
+  }
+  // thesis mode 1: 1.81 -> 1.78, a shift in [-0.04, -0.02] after rounding; ours -0.023
+  EXPECT_GT((r.modes[0].omega - off.omega(0)) / kOmega, -0.04);
+  EXPECT_LT((r.modes[0].omega - off.omega(0)) / kOmega, -0.02);
 }
 
 TEST(Thesis17m, MassCentreTenPercentAft) {
   // Thesis Fig. 2.7: x_alpha = -0.1, Coriolis off: omega1/Omega = 1.81, omega2/Omega = 2.68.
   // Ours: 1.810 and 2.730. The first matches; the second misses by +1.9 %: in our model the
-  // 3 cm aft offset barely moves the edgewise mode (2.7300 -> 2.7302), whereas the thesis shows a
-  // 1.8 % drop. The offset couples v and alpha through M(1,6) = -b x_a and the polar inertia
-  // b^2 (x_a^2 + r_a^2); with the shell's torsional stiffness the pitch is far stiffer than the
-  // chordwise mode, so the coupling is weak. The thesis's blade has unpublished torsion and
-  // inertia values that may make it stronger. Tolerance kept at the issue's 3 %.
+  // 3 cm aft offset barely moves the edgewise mode (omega2/Omega down by 9.0e-5), whereas the
+  // thesis shows a 1.8 % drop. The offset couples v and alpha through M(1,6) = -b x_a and the polar
+  // inertia b^2 (x_a^2 + r_a^2); with the shell's torsional stiffness the pitch is far stiffer than
+  // the chordwise mode, so the coupling is weak. The thesis's blade has unpublished torsion and
+  // inertia values that may make it stronger. Window kept at the issue's 3 %.
   const beam::BeamModel m = with_xalpha(-0.1);
   const auto r = solve(m, kOmega, false);
   EXPECT_REL_NEAR(r.modes[0].omega / kOmega, 1.81, 0.01, "issue: 1 %");
   EXPECT_REL_NEAR(r.modes[1].omega / kOmega, 2.68, 0.03, "issue: 3 %");
+  // That window holds the x_alpha = 0 value as well, so it cannot see the offset. The effect
+  // itself is checked against an independent figure: Rayleigh-Schroedinger perturbation of the
+  // symmetric pencil (K - omega^2 M) phi = 0 (e.g. Wilkinson, The Algebraic Eigenvalue Problem,
+  // 1965, ch. 2; Meirovitch 1980, ch. 9) from the x_alpha = 0 modes, with dM = M(x_a) - M(0) and
+  // dK = Omega^2 (dKD1 + dKDD1) (the elastic stiffness does not depend on x_alpha):
+  //   l_k = w_k^2 + a_kk + sum_{j != k} a_jk^2 / (w_k^2 - w_j^2) - dM_kk a_kk,
+  //   a_jk = phi_j^T (dK - w_k^2 dM) phi_k.
+  // Its size and sign must match the full solve's change.
+  const beam::BeamModel& m0 = calibrated().model;
+  const RealModes base = real_modes(m0, kOmega, kBasis);
+  const beam::SparseMatrix dM = m.M - m0.M;
+  const beam::SparseMatrix dK = kOmega * kOmega * ((m.KD1 - m0.KD1) + (m.KDD1 - m0.KDD1));
+  // and the offset must really be in the model: the u-alpha block of dM sums to
+  // -sigmaA b x_a times the integral of (sum of the interior shape functions)^2, i.e. L minus
+  // 2/3 of an element at each end (SPEC §2.4 M(1,6) = -b x_a, consistent linear mass)
+  const auto& props = calibrated().c.sections.stations().front().props;
+  double sum_u_alpha = 0.0;
+  for (int k = 0; k < dM.outerSize(); ++k) {
+    for (beam::SparseMatrix::InnerIterator it(dM, k); it; ++it) {
+      if (it.row() % 6 == beam::kU && it.col() % 6 == beam::kAlpha) sum_u_alpha += it.value();
+    }
+  }
+  const double h0 = m.s_node[1], h1 = m.length() - m.s_node[m.s_node.size() - 2];
+  const double integral = m.length() - 2.0 / 3.0 * (h0 + h1);
+  EXPECT_REL_NEAR(sum_u_alpha, -props.mass * props.semichord() * -0.1 * integral, 1e-9,
+                  "SPEC M(1,6), consistent mass of linear elements");
+  for (int k = 0; k < 2; ++k) {
+    const double wk2 = base.omega(k) * base.omega(k);
+    const Eigen::VectorXd pk = base.phi.col(k);
+    const Eigen::VectorXd Apk = dK * pk - wk2 * (dM * pk);
+    const double akk = pk.dot(Apk);
+    double l = wk2 + akk - pk.dot(dM * pk) * akk;
+    for (int j = 0; j < kBasis; ++j) {
+      if (j == k) continue;
+      const double ajk = base.phi.col(j).dot(Apk);
+      l += ajk * ajk / (wk2 - base.omega(j) * base.omega(j));
+    }
+    const double predicted = (std::sqrt(l) - base.omega(k)) / kOmega;
+    const double actual = (r.modes[static_cast<std::size_t>(k)].omega - base.omega(k)) / kOmega;
+    std::cout << "[ x_alpha = -0.1 ] mode " << k + 1 << ": omega/Omega shift " << actual
+              << ", perturbation " << predicted << "\n";
+    EXPECT_LT(actual, -1e-5) << "mode " << k + 1;  // down, both: measured -7.5e-5, -9.0e-5
+    // third-order remainder and the truncated basis: measured 4e-4 (mode 1), 1e-5 (mode 2)
+    EXPECT_REL_NEAR(actual, predicted, 0.01, "second-order perturbation");
+  }
 }
 
 TEST(Thesis17m, ModeShapesAndSymmetry) {
