@@ -10,7 +10,7 @@ mkdir -p "$(dirname "$out")"
 for f in campbell.csv modes.csv resonance.csv summary.json modes.vtk; do
   [ -s "$out/$f" ] || { echo "missing $f"; exit 1; }
 done
-head -1 "$out/campbell.csv" | grep -qx 'rpm,mode,label,freq_hz,freq_rad_s,damping_ratio,confidence' ||
+head -1 "$out/campbell.csv" | grep -qx 'rpm,mode,label,freq_hz,freq_rad_s,damping_ratio,confidence,status' ||
   { echo "campbell.csv header: $(head -1 "$out/campbell.csv")"; exit 1; }
 if grep -qiE 'nan|inf' "$out/campbell.csv" "$out/modes.csv"; then echo "non-finite output"; exit 1; fi
 python3 - "$out/summary.json" <<'PY'
