@@ -20,7 +20,9 @@ std::string table(const std::string& rel) {
 }
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "vawt_airfoil_tests";
+  // in the test's working directory (its build folder), not a shared /tmp: suites of several
+  // builds (ci, asan) may run at once
+  const auto dir = std::filesystem::current_path() / "vawt_airfoil_tests";
   std::filesystem::create_directories(dir);
   const auto p = dir / name;
   std::ofstream(p) << text;

@@ -62,9 +62,10 @@ std::string blade_yaml(double rpm, const std::string& optimize) {
          optimize;
 }
 
-/// Writes a config into the test's temporary folder and returns its path.
+/// Writes a config into the test's working directory (its build folder, not a shared /tmp:
+/// suites of several builds may run at once) and returns its path.
 std::string write_config(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "vawt_test_optimize";
+  const fs::path dir = fs::current_path() / "vawt_test_optimize";
   fs::create_directories(dir);
   const fs::path p = dir / (name + ".yaml");
   std::ofstream(p) << text;
