@@ -209,8 +209,21 @@ double inf_norm(const SparseMatrix& A, bool transpose = false) {
 /// Thm. 1; infinity norms): |r| / (sum of |coefficient matrix| |lambda|^k |vector|); the larger
 /// of the two is returned. An unconverged or spurious Ritz pair, or one spoilt by a
 /// factorization that is nearly singular, shows up here; one extra solve per mode.
+/// Infinity norms of the blocks the residual check scales by, computed once per solve.
+struct BlockNorms {
+  double K_FF = 0.0, K_FD = 0.0, K_DF = 0.0, Kd = 0.0, C = 0.0, M = 0.0;
+  BlockNorms(const beam::MixedSystem& sys, const SparseMatrix& Kd_, const SparseMatrix& C_)
+      : K_FF(inf_norm(sys.K_FF)),
+        K_FD(inf_norm(sys.K_FD)),
+        K_DF(inf_norm(sys.K_FD, true)),
+        Kd(inf_norm(Kd_)),
+        C(inf_norm(C_)),
+        M(inf_norm(sys.M)) {}
+};
+
 double eigenpair_residual(const ClassSolver& cs, const SparseMatrix& Kd, const SparseMatrix& C,
-                          double sigma, std::complex<double> lambda, const Eigen::VectorXcd& d) {
+                          const BlockNorms& norm, double sigma, std::complex<double> lambda,
+                          const Eigen::VectorXcd& d) {
   const beam::MixedSystem& sys = cs.system;
   const Eigen::Index nF = sys.nF();
   const Eigen::Index nD = sys.nD();
@@ -237,13 +250,15 @@ double eigenpair_residual(const ClassSolver& cs, const SparseMatrix& Kd, const S
     return y;
   };
   const Eigen::VectorXcd a = mul(sys.K_FF, yF), b = mul(sys.K_FD, d);
-  const Eigen::VectorXcd c = mul(SparseMatrix(sys.K_FD.transpose()), yF), e = mul(Kd, d);
+  Eigen::VectorXcd c(nD);
+  c.real() = sys.K_FD.transpose() * yF.real();
+  c.imag() = sys.K_FD.transpose() * yF.imag();
+  const Eigen::VectorXcd e = mul(Kd, d);
   const Eigen::VectorXcd g = lambda * mul(C, d), h = lambda * lambda * mul(sys.M, d);
   const double yF_norm = yF.lpNorm<Eigen::Infinity>(), d_norm = d.lpNorm<Eigen::Infinity>();
   const double al = std::abs(lambda);
-  const double scale_F = inf_norm(sys.K_FF) * yF_norm + inf_norm(sys.K_FD) * d_norm;
-  const double scale_D = inf_norm(sys.K_FD, true) * yF_norm +
-                         (inf_norm(Kd) + al * inf_norm(C) + al * al * inf_norm(sys.M)) * d_norm;
+  const double scale_F = norm.K_FF * yF_norm + norm.K_FD * d_norm;
+  const double scale_D = norm.K_DF * yF_norm + (norm.Kd + al * norm.C + al * al * norm.M) * d_norm;
   const double rF = scale_F > 0.0 ? (a + b).lpNorm<Eigen::Infinity>() / scale_F : 0.0;
   const double rD = scale_D > 0.0 ? (c + e + g + h).lpNorm<Eigen::Infinity>() / scale_D : 0.0;
   const double r = std::max(rF, rD);
@@ -314,9 +329,10 @@ std::vector<Mode> solve_at(ClassSolver& cs, int n_elem, double omega_rotor, int 
         kept(static_cast<Eigen::Index>(j)) = lam(keep[j]);
       const Eigen::MatrixXcd vec = eigs.vectors(keep, nD);
       std::vector<double> residual(keep.size());
+      const BlockNorms norms(sys, Kd, C);
       for (std::size_t j = 0; j < keep.size(); ++j) {
         const auto jj = static_cast<Eigen::Index>(j);
-        residual[j] = eigenpair_residual(cs, Kd, C, sigma, kept(jj), vec.col(jj));
+        residual[j] = eigenpair_residual(cs, Kd, C, norms, sigma, kept(jj), vec.col(jj));
         if (!(residual[j] <= kResidualLimit)) {
           double spacing = 0.0;
           for (Eigen::Index k = 0; k < kept.size(); ++k)
