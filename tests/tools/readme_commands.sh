@@ -26,6 +26,7 @@ reduce() {  # reduce COMMAND -> extra options
 skip() {  # skip COMMAND -> reason or nothing
   case "$1" in
     *calibrate_17m*) echo "a calibration (tens of modal solves); checked to be built only" ;;
+    *slurm_localhost.sh*) echo "root and Slurm daemons: the ctest tools.cases.slurm runs it" ;;
     *) echo "" ;;
   esac
 }
@@ -57,6 +58,10 @@ if [ "${#commands[@]}" -lt 4 ]; then
 fi
 for cmd in "${commands[@]}"; do
   prog=$(basename "${cmd%% *}")
+  if [ "$prog" = slurm_localhost.sh ]; then
+    echo "skip '$cmd': $(skip "$cmd")"
+    continue
+  fi
   if ! grep -qw -- "$prog" <<<"$targets"; then
     echo "FAIL '$cmd': $prog is not built by scripts/quickstart (targets: $targets)"; fail=1
     continue
