@@ -1,8 +1,8 @@
 # DOE-Sandia 17-m rotor, thesis-calibrated blade (configs/sandia-17m.yaml), with a fatigue
 # estimate of its elastic stress histories: rainflow (ASTM E1049) + Goodman + Miner over a
 # Rayleigh wind distribution of mean 6 m/s (README "Fatigue"; the S-N default's provenance there).
-#   Run:    vawt-transient configs/sandia-17m-fatigue.yaml --wind-speed-sweep 4:16:2 --revs 6
-#             --steps-per-rev 20 --out out/17m-fatigue
+#   Run:    vawt-transient configs/sandia-17m-fatigue.yaml --wind-speed-sweep 4:16:2
+#             --out out/17m-fatigue   (6 revolutions of 20 steps per wind speed)
 #   Expect: summary.json fatigue_life_years_min at the root trailing edge (README's table); a
 #           ranking of stations and designs, not a certified life (static-stall tables).
 # Everything but the fatigue section is sandia-17m.yaml's (see its comment for the sources and
@@ -48,8 +48,8 @@ aero:
 wind:
   tsr: 4.36
 transient:
-  revs: 10
-  steps_per_rev: 40
+  revs: 6
+  steps_per_rev: 20
   stations_s_over_length: [0.5]
   wake_snapshots_deg: [1890]
   stress_azimuths_deg: [3240, 3330]
