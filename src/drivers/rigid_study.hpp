@@ -92,7 +92,7 @@ struct RigidRun {
   double max_kelvin_residual = 0.0;
   std::size_t final_wake_nodes = 0;
   bool partial = false;  ///< stopped early (SIGINT): the averages are over the steps computed
-  SolveStats solve;  ///< the circulation solve over the run
+  SolveStats solve;      ///< the circulation solve over the run
 };
 
 /// Runs one operating point (io::operating_point). Snapshots go into `out` (may be null). `stop`
