@@ -291,7 +291,7 @@ std::vector<Mode> solve_at(ClassSolver& cs, int n_elem, double omega_rotor, int 
   cs.solver.factorize(coeffs, where);
 
   const SparseMatrix C = cor * sys.C1;
-  const SparseMatrix Kd = coeffs.kd1 * sys.KD1 + coeffs.kdd1 * sys.KDD1;
+  const SparseMatrix Kd = coeffs.kd1 * sys.KD1 + coeffs.kdd1 * sys.KDD1 + coeffs.kddg * sys.KDDg;
   const Eigen::Index nD = sys.nD();
   const Eigen::Index n = 2 * nD;
   ShiftInvertOp op(cs.solver, sys.M, C, sigma, sys.nF());

@@ -61,15 +61,16 @@ TEST(Validity, DivergenceIsARealPairAsTheSymmetricEigenproblemPredicts) {
       const modal::Mode& md = r.modes[i];
       const double expect = std::sqrt(std::abs(mu[i]));
       // measured: sparse 1e-10, the dense unsymmetric EigenSolver on A 2.6e-8 (its error grows
-      // with |A| ~ Omega^2 and the non-normality of A)
-      EXPECT_REL_NEAR(std::abs(md.lambda), expect, 1e-7, "two routes, dense round-off");
+      // with |A| ~ Omega^2 and the non-normality of A; 1.05e-7 with the edgewise stiffness about
+      // the shear centre), so 5e-7: the engines' agreement measured from 2000 to 6000 rpm
+      EXPECT_REL_NEAR(std::abs(md.lambda), expect, 5e-7, "two routes, dense round-off");
       if (mu[i] < 0.0) {
         EXPECT_EQ(md.kind, modal::ModeKind::divergence) << "mode " << i + 1;
         EXPECT_EQ(md.omega, 0.0);
         EXPECT_NEAR(md.damping_ratio, -1.0, 1e-9);  // lambda = +a: growing
       } else {
         EXPECT_EQ(md.kind, modal::ModeKind::oscillatory) << "mode " << i + 1;
-        EXPECT_REL_NEAR(md.omega, expect, 1e-7, "two routes, dense round-off");
+        EXPECT_REL_NEAR(md.omega, expect, 5e-7, "two routes, dense round-off");
       }
       std::cout << "[ 5000 rpm ] mode " << i + 1 << " " << modal::to_string(md.kind) << " |lambda| "
                 << std::abs(md.lambda) << " 1/s, residual " << md.residual << "\n";
