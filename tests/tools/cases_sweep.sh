@@ -44,13 +44,16 @@ else
   echo "GNU parallel not installed (scripts/setup installs it): skipped"
 fi
 
-# resume: kill a one-at-a-time run once the first case is done, then run again
-"$cases" make "$cfg" --out "$out/resume" --tool transient-rigid --sweep wind.tsr=$tsrs "${small[@]}"
+# resume: kill a one-at-a-time run once the first case is done, then run again. These cases are
+# larger (about a second each on 2 cores, against 0.1 s for the ones above) so that the kill
+# lands while the second case runs even on a quiet machine.
+"$cases" make "$cfg" --out "$out/resume" --tool transient-rigid --sweep wind.tsr=$tsrs \
+  --sweep transient.revs=8 --sweep transient.steps_per_rev=24 --sweep aero.elements=8
 setsid "$cases" run "$out/resume" --jobs 1 >"$out/resume-first.log" 2>&1 &
 pid=$!
-for _ in $(seq 1 600); do
+for _ in $(seq 1 3000); do
   [ -f "$out/resume/case-001/status.json" ] && break
-  sleep 0.1
+  sleep 0.02
 done
 kill -KILL -- -"$pid" 2>/dev/null || true
 wait "$pid" 2>/dev/null || true
@@ -63,7 +66,9 @@ ran=$(grep -c ': done$' "$out/resume-second.log" || true)
 [ "$skipped" -eq "$first" ] && [ "$ran" -eq $((3 - first)) ] ||
   { echo "resume: $skipped skipped (expected $first), $ran run (expected $((3 - first)))"; exit 1; }
 "$cases" gather "$out/resume"
-diff "$out/inprocess/power_curve.csv" "$out/resume/power_curve.csv" ||
+"$transient" "$cfg" --rigid --tsr-sweep "$tsrs" --revs 8 --steps-per-rev 24 --elements 8 \
+  --out "$out/inprocess-resume" --quiet
+diff "$out/inprocess-resume/power_curve.csv" "$out/resume/power_curve.csv" ||
   { echo "resumed run differs from the in-process sweep"; exit 1; }
 echo "ok: resumed after a kill with $first of 3 done: ran only the $ran missing cases"
 

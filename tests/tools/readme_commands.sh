@@ -75,7 +75,12 @@ for cmd in "${commands[@]}"; do
     echo "skip '$cmd': $why"
     continue
   fi
-  extra=$(reduce "$cmd")
+  # the reducing options a command does not set itself (a flag given twice is an error)
+  extra=""
+  read -r -a opts <<<"$(reduce "$cmd")"
+  for ((k = 0; k < ${#opts[@]}; k += 2)); do
+    grep -q -- "${opts[k]} " <<<"$cmd " || extra+=" ${opts[k]} ${opts[k + 1]}"
+  done
   # shellcheck disable=SC2086
   (cd "$work/run" && eval "$cmd $extra") >"$work/out.txt" 2>&1
   rc=$?

@@ -1,0 +1,15 @@
+set terminal pngcairo size 900,600 font ',11'
+set output 'fatigue_damage.png'
+set title 'Fatigue damage per year by wind bin: sandia-17m'
+set grid
+set xlabel 'wind speed [m/s]'
+set ylabel 'Miner damage per year [-]'
+set logscale y
+set key outside right
+plot '-' w lp pt 7 lw 2 title 'root_te', '-' w lp pt 7 lw 2 title 's0.5_te'
+8 7.82375e-12
+12 1.13737e-09
+e
+8 6.82427e-21
+12 2.72229e-19
+e
