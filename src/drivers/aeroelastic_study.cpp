@@ -440,12 +440,8 @@ void write_aeroelastic_study(const io::Case& c, const beam::BeamModel& model,
   double seconds = 0.0;
   bool partial = false;
   std::vector<FatiguePoint> fatigue;
-  long fallbacks = 0;
-  double residual_max = 0.0;
   std::vector<std::pair<double, SolveStats>> stats;
   for (const auto& r : runs) {
-    fallbacks += r.solve.fallbacks;
-    residual_max = std::max(residual_max, r.solve.residual_max);
     stats.emplace_back(r.tsr, r.solve);
     if (c.fatigue.enabled) fatigue.push_back(fatigue_point(r, s, c.fatigue));
     seconds += r.seconds;
@@ -493,8 +489,6 @@ void write_aeroelastic_study(const io::Case& c, const beam::BeamModel& model,
                       {"amplitudes_settled_after_revs", main.amplitudes_settled_after_revs},
                       {"root", "bottom hub attachment (s = blade length)"},
                       {"transient_revs_excluded", s.transient_revs},
-                      {"near_wake_fallbacks", fallbacks},
-                      {"circulation_residual_max", residual_max},
                       {"structure",
                        {{"mesh_elements", model.elements()},
                         {"substeps", s.coupling.substeps},
@@ -506,6 +500,7 @@ void write_aeroelastic_study(const io::Case& c, const beam::BeamModel& model,
                         {"reference_frequency_rad_s", main.omega_ref}}},
                       {"run_time_s", seconds},
                       {"points", points}};
+  j.update(solve_totals(stats));
   std::vector<std::string> scripts;
   if (c.fatigue.enabled) write_fatigue(c.fatigue, fatigue, out, j, plot, scripts, c.name);
   io::write_json(out.file("summary.json"), j);

@@ -154,6 +154,16 @@ nlohmann::json to_json(const SolveStats& s) {
           {"iterations_max", s.iterations_max}, {"speed_ratio_max", s.speed_ratio_max}};
 }
 
+nlohmann::json solve_totals(const std::vector<std::pair<double, SolveStats>>& runs) {
+  long fallbacks = 0;
+  double residual_max = 0.0;
+  for (const auto& [tsr, st] : runs) {
+    fallbacks += st.fallbacks;
+    residual_max = std::max(residual_max, st.residual_max);
+  }
+  return {{"near_wake_fallbacks", fallbacks}, {"circulation_residual_max", residual_max}};
+}
+
 void warn_fallbacks(const std::vector<std::pair<double, SolveStats>>& runs, std::ostream& log) {
   long total = 0;
   std::ostringstream where;
@@ -302,14 +312,9 @@ void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vec
     partial = partial || r.partial;
   const RigidRun& last = runs.back();
   const auto& p = s.params;
-  long fallbacks = 0;
-  double residual_max = 0.0;
   std::vector<std::pair<double, SolveStats>> stats;
-  for (const auto& r : runs) {
-    fallbacks += r.solve.fallbacks;
-    residual_max = std::max(residual_max, r.solve.residual_max);
+  for (const auto& r : runs)
     stats.emplace_back(r.tsr, r.solve);
-  }
   nlohmann::json j = {
       {"case", c.name},
       {"config", c.config_path},
@@ -323,8 +328,6 @@ void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vec
       {"run_time_s", seconds},
       {"interactions", interactions},
       {"interactions_per_s", seconds > 0.0 ? interactions / seconds : 0.0},
-      {"near_wake_fallbacks", fallbacks},
-      {"circulation_residual_max", residual_max},
       {"model",
        {{"blades", p.blades},
         {"elements", p.elements},
@@ -341,6 +344,7 @@ void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vec
         {"revs", c.transient.revs},
         {"steps_per_rev", c.transient.steps_per_rev}}},
       {"points", points}};
+  j.update(solve_totals(stats));
   io::write_json(out.file("summary.json"), j);
   warn_fallbacks(stats, log);
   if (plot) {

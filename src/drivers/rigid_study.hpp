@@ -65,6 +65,8 @@ SolveStats solve_stats(const aero::VortexModel& m, int iterations_max);
 /// The summary.json entry of a run's SolveStats.
 nlohmann::json to_json(const SolveStats& s);
 
+/// The summary.json keys over all runs: near_wake_fallbacks (total) and circulation_residual_max.
+nlohmann::json solve_totals(const std::vector<std::pair<double, SolveStats>>& runs);
 /// One warning line on `log` when any step of `runs` fell back (the runs' TSRs named).
 void warn_fallbacks(const std::vector<std::pair<double, SolveStats>>& runs, std::ostream& log);
 struct StationRecord {
