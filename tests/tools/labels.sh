@@ -12,6 +12,13 @@ fail=0
 count() {  # count ARGS...: number of tests ctest -N selects
   "$ctest" --test-dir "$build" -N "$@" | awk '/^Total Tests:/ {print $3}'
 }
+# A partial build (only some targets) leaves gtest_discover_tests' placeholders NAME_NOT_BUILT,
+# which carry no labels: say so instead of reporting every module's tests as unlabelled.
+unbuilt=$("$ctest" --test-dir "$build" -N | sed -n 's/.*: \(.*\)_NOT_BUILT$/\1/p' | tr '\n' ' ')
+if [ -n "$unbuilt" ]; then
+  echo "FAIL: test executables not built: ${unbuilt}(build every target, then rerun)"
+  exit 1
+fi
 total=$(count)
 kinds=$(count -L '^(unit|verification|regression|smoke)$')
 echo "tests: $total, with a kind label: $kinds"
