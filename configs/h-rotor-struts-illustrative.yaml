@@ -7,7 +7,8 @@
 #   Run:    vawt-transient configs/h-rotor-struts-illustrative.yaml --rigid --out out/h-rotor
 #           (add --tsr-sweep 2:6:1 for the power curve with its loss columns)
 #   Expect: summary.json gives cp (the wake model's, gross) and cp_struts, cp_joints, cp_column
-#           (0: the column's wake is not modelled) and cp_net = cp - the losses; the struts cost
+#           (0: its drag absorbs no shaft power; `shadow: powles` would put its wake's deficit
+#           into cp) and cp_net = cp - the losses; the struts cost
 #           about 0.01 in CP at TSR 4 and, growing as TSR^3, several times that at TSR 6.
 name: h-rotor-struts-illustrative
 rotor:

@@ -4,13 +4,22 @@
 
 #include "aero/airfoil.hpp"
 #include "aero/flow_curvature.hpp"
+#include "aero/parasitic.hpp"
 #include "core/frames.hpp"
 
 namespace vawt::aero {
 
 namespace {
-Eigen::Vector3d free_stream(const OperatingPoint& op, const Eigen::Vector3d& x_in) {
-  return {op.wind.speed_at(x_in.y()), 0.0, 0.0};
+/// The free stream a blade section sees: the wind profile's, less the column's shadow.
+Eigen::Vector3d free_stream(const OperatingPoint& op, const AeroParams& p,
+                            const Eigen::Vector3d& x_in) {
+  double u = op.wind.speed_at(x_in.y());
+  if (p.shadow_column.shadow) {
+    const double cd =
+        column_drag_cd(p.shadow_column, op.wind.reference_speed(), p.kinematic_viscosity);
+    u *= 1.0 - column_shadow(p.shadow_column, cd, x_in);
+  }
+  return {u, 0.0, 0.0};
 }
 }  // namespace
 
@@ -34,8 +43,8 @@ ElementKinematics element_kinematics(const Eigen::Vector3d& x_a_in, const Eigen:
   k.n_in = sv.cross(k.c_in);
   if (p.velocity_point == VelocityPoint::kElementEnds) {
     // The grouping ((f_a - w x a) + f_b) - w x b is the one the outputs were produced with.
-    k.u_kin_in =
-        0.5 * (free_stream(op, a) - omega_vec.cross(a) + free_stream(op, b) - omega_vec.cross(b));
+    k.u_kin_in = 0.5 * (free_stream(op, p, a) - omega_vec.cross(a) + free_stream(op, p, b) -
+                        omega_vec.cross(b));
     if (deflection) {
       k.u_kin_in -= 0.5 * (deflection->node_dv[e] + deflection->node_dv[e + 1]);
     }
@@ -45,7 +54,7 @@ ElementKinematics element_kinematics(const Eigen::Vector3d& x_a_in, const Eigen:
     // point off the filament would pick up its own singular near field).
     Eigen::Vector3d m = core::R_in_rot(theta) * Eigen::Vector3d(mid.r, 0.0, mid.z);
     if (deflection) m += deflection->mid_dx[e];
-    k.u_kin_in = free_stream(op, m) - omega_vec.cross(m);
+    k.u_kin_in = free_stream(op, p, m) - omega_vec.cross(m);
     if (deflection) k.u_kin_in -= deflection->mid_dv[e];
   }
   const double ahead = (p.mount_x_over_c - 0.25) * p.chord;  // quarter chord ahead of the mount

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "aero/dynamic_stall_params.hpp"
+#include "aero/parasitic_params.hpp"
 #include "core/operating_point.hpp"
 #include "geometry/blade_path.hpp"
 
@@ -126,6 +127,9 @@ struct AeroParams {
   /// managed as far_wake says (0: the full wake is kept) [-].
   double far_wake_diameters = 0.0;
   FarWake far_wake = FarWake::kDrop;  ///< what happens to them
+  /// The column whose wake shades the blades' downwind pass (aero/parasitic.hpp,
+  /// column_shadow); shadow false (the default): the undisturbed free stream everywhere.
+  Column shadow_column;
 };
 
 /// Rotor speed Omega [rad/s] about +j, free stream U_inf(height) along +i [m/s], time step [s]

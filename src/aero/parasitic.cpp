@@ -1,5 +1,6 @@
 #include "aero/parasitic.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/units.hpp"
@@ -22,6 +23,23 @@ double cylinder_cd(double re) {
     }
   }
   return table[std::size(table) - 1].cd;
+}
+
+double column_drag_cd(const Column& c, double u_ref, double nu) {
+  return c.cd > 0.0 ? c.cd : cylinder_cd(u_ref * c.diameter / nu);
+}
+
+double column_shadow(const Column& c, double cd, const Eigen::Vector3d& x_in) {
+  if (!c.shadow || !(c.diameter > 0.0) || x_in.x() <= 0.0) return 0.0;
+  if (x_in.y() < c.z_bottom || x_in.y() > c.z_top) return 0.0;
+  constexpr double kMaxDeficit = 0.5;
+  const double radius = 0.5 * c.diameter;
+  const double xb = x_in.x() / radius;
+  const double yb = x_in.z() / radius;
+  const double root_rb = std::sqrt(std::hypot(xb, yb));
+  if (std::abs(yb) >= root_rb) return 0.0;
+  const double shape = std::cos(0.5 * core::pi * yb / root_rb);
+  return std::min(kMaxDeficit, cd / root_rb * shape * shape);
 }
 
 namespace {
@@ -76,7 +94,8 @@ ParasiticLosses parasitic_losses(const ParasiticParams& pp, int blades,
   const Column& c = pp.column;
   if (c.diameter > 0.0) {
     out.column_re = op.wind.reference_speed() * c.diameter / nu;
-    out.column_cd = c.cd > 0.0 ? c.cd : cylinder_cd(out.column_re);
+    out.column_cd = column_drag_cd(c, op.wind.reference_speed(), nu);
+    out.column_shadow = c.shadow;
     constexpr int n = 64;
     const double h = (c.z_top - c.z_bottom) / n;
     double sum = 0.0;

@@ -27,8 +27,21 @@
 /// F = int 1/2 rho CD D U(z)^2 dz with CD at Re = U D / nu (cylinder_cd) or given. The drag of
 /// a column turning with the rotor acts along the wind and absorbs no shaft power (its skin
 /// friction torque is negligible): its loss is the velocity deficit of its wake on the
-/// downwind pass of the blades, which is not modelled (column_power_w = 0; the drag is
-/// reported).
+/// downwind pass of the blades (column_power_w = 0 here; the drag is reported). With
+/// Column::shadow that deficit is in the wake model's own loads (column_shadow, read by
+/// aero/element.cpp), so its power loss is inside the gross CP, not a separate share.
+///
+/// Column shadow (Powles 1983, "The effects of tower shadow on the dynamics of a horizontal-axis
+/// wind turbine", Wind Engineering 7(1) 26-42; the form of OpenFAST AeroDyn's TwrShadow = 1):
+/// at a point x downstream of the axis and y across the wind, in column radii
+/// xb = x / (D/2), yb = y / (D/2), rb = sqrt(xb^2 + yb^2),
+///     u_deficit / U = CD / sqrt(rb) cos^2(pi/2 yb / sqrt(rb))     for xb > 0, |yb| < sqrt(rb),
+/// 0 elsewhere and beyond the column's ends, capped at 1/2 (AeroDyn's limit against reversed
+/// flow close behind the column). Far behind it (rb -> xb) the deficit integrated across the
+/// wake is U CD D / 2: the momentum deficit rho U^2 CD D / 2 of the column's drag per length
+/// (column_shadow's test). It is a far-wake fit: within a few diameters of the column it is
+/// only the order of magnitude. Applied to the blade sections' free stream only; the vortex
+/// wake convects in the undisturbed stream.
 ///
 /// Units SI; heights z above the bottom hub (the blade path's z), as the free stream's U(z).
 ///
@@ -36,6 +49,8 @@
 ///   vawt::aero::ParasiticParams pp;
 ///   pp.struts.push_back({3.0, 0.2, 3.0, 0.15, 0.02});
 ///   const vawt::aero::ParasiticLosses l = vawt::aero::parasitic_losses(pp, 3, op, 1.225, 1.46e-5);
+#include <Eigen/Core>
+
 #include "aero/parasitic_params.hpp"
 #include "core/operating_point.hpp"
 
@@ -45,7 +60,8 @@ namespace vawt::aero {
 struct ParasiticLosses {
   double strut_power_w = 0.0;   ///< power absorbed by all struts [W]
   double joint_power_w = 0.0;   ///< by all joints [W]
-  double column_power_w = 0.0;  ///< by the column: 0 (its wake's deficit is not modelled) [W]
+  double column_power_w = 0.0;  ///< by the column: 0 (its drag absorbs no shaft power) [W]
+  bool column_shadow = false;   ///< whether its wake's deficit is in the wake model's loads
   double column_drag_n = 0.0;   ///< the column's drag along the wind [N]
   double column_cd = 0.0;       ///< its drag coefficient [-]
   double column_re = 0.0;       ///< its Reynolds number at the reference wind speed [-]
@@ -61,6 +77,15 @@ struct ParasiticLosses {
 /// Accuracy: a few tenths in the crisis (surface roughness and turbulence move it); give the
 /// column's cd where it matters.
 double cylinder_cd(double re);
+
+/// The column's wake deficit at inertial point x_in [m] (i downwind, j up, the column on the
+/// axis), a fraction of the local free stream [-]; cd is the column's drag coefficient [-]
+/// (column_drag_cd). 0 without Column::shadow.
+double column_shadow(const Column& c, double cd, const Eigen::Vector3d& x_in);
+
+/// The column's drag coefficient at reference wind speed u_ref [m/s] and kinematic viscosity nu
+/// [m^2/s]: Column::cd, or cylinder_cd at Re = u_ref D / nu when it is 0 [-].
+double column_drag_cd(const Column& c, double u_ref, double nu);
 
 /// The losses of `pp` on a rotor of `blades` blades at operating point op (rotor speed, wind
 /// profile), air density rho [kg/m^3] and kinematic viscosity nu [m^2/s].

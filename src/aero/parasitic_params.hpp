@@ -29,6 +29,9 @@ struct Column {
   double z_bottom = 0.0;  ///< [m]
   double z_top = 0.0;     ///< [m]
   double cd = 0.0;        ///< drag coefficient [-] (0: cylinder_cd at its Re)
+  /// Whether its wake shades the blades on their downwind pass (aero/parasitic.hpp,
+  /// column_shadow: Powles' deficit); false: the drag is reported, no power is lost to it.
+  bool shadow = false;
 };
 
 struct ParasiticParams {

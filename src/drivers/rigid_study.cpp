@@ -253,9 +253,13 @@ nlohmann::json losses_json(const CpBreakdown& b) {
           {"column_drag_n", l.column_drag_n},
           {"column_cd", l.column_cd},
           {"column_reynolds", l.column_re},
-          {"note",
-           "losses in the undisturbed free stream, averaged over a revolution; the column's wake "
-           "deficit on the downwind pass is not modelled (column power 0)"}};
+          {"note", l.column_shadow
+                       ? "losses in the undisturbed free stream, averaged over a revolution; the "
+                         "column's wake deficit on the downwind pass is in the wake model's loads "
+                         "(shadow: powles), so in cp_gross (column power 0)"
+                       : "losses in the undisturbed free stream, averaged over a revolution; the "
+                         "column's wake deficit on the downwind pass is not modelled (column "
+                         "power 0)"}};
 }
 
 void write_power_curve(const std::string& path, const std::vector<RigidRun>& runs,

@@ -707,7 +707,7 @@ aero::ParasiticParams read_losses(const Node& l, const Case& c) {
     }
   }
   if (auto co = l.optional_child("column")) {
-    co->expect_keys({"diameter_m", "z_bottom_m", "z_top_m", "cd"});
+    co->expect_keys({"diameter_m", "z_bottom_m", "z_top_m", "cd", "shadow"});
     aero::Column& k = pp.column;
     k.diameter = co->positive("diameter_m", "the column's diameter in m (> 0)");
     k.z_bottom = co->number_or("z_bottom_m", 0.0, "the column's bottom height in m");
@@ -722,6 +722,7 @@ aero::ParasiticParams read_losses(const Node& l, const Case& c) {
     } else {
       k.cd = co->positive_or("cd", 0.0, "the column's drag coefficient (> 0) or auto");
     }
+    k.shadow = co->choice_or("shadow", "none", {"none", "powles"}) == "powles";
     co->finish();
   }
   l.finish();
@@ -792,6 +793,7 @@ AeroConfig read_aero(const std::optional<Node>& a, const Case& c) {
           ? aero::FlowCurvature::kMigliore
           : aero::FlowCurvature::kNone;
   if (auto l = a->optional_child("losses")) out.losses = read_losses(*l, c);
+  if (out.losses.column.shadow) p.shadow_column = out.losses.column;
   p.near_wake = a->choice_or("near_wake", "iterate", {"iterate", "lagged"}) == "lagged"
                     ? aero::NearWake::kLagged
                     : aero::NearWake::kIterate;

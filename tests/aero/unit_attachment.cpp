@@ -218,7 +218,8 @@ TEST(Parasitic, ColumnDragUsesTheCylinderCdAtItsReynoldsNumber) {
   EXPECT_REL_NEAR(l.column_re, 1e4, 1e-12, "U D / nu");
   EXPECT_REL_NEAR(l.column_drag_n, 0.5 * rho * aero::cylinder_cd(1e4) * 0.1 * 10.0 * u * u, 1e-12,
                   "uniform wind: F = 1/2 rho CD D H U^2");
-  EXPECT_EQ(l.column_power_w, 0.0);  // its wake deficit is not modelled
+  EXPECT_EQ(l.column_power_w, 0.0);  // its drag absorbs no shaft power
+  EXPECT_FALSE(l.column_shadow);     // and its wake's deficit is off unless asked for
 }
 
 TEST(PitchAlongSpan, ModelRefusesATableItCannotUse) {
@@ -234,4 +235,67 @@ TEST(PitchAlongSpan, ModelRefusesATableItCannotUse) {
   EXPECT_THROW(aero::validate(p, test::vdart3_op(16)), core::InputError);
   p.mount_x_over_c = 0.3;
   EXPECT_NO_THROW(aero::validate(p, test::vdart3_op(16)));
+}
+
+TEST(ColumnShadow, PowlesDeficitMatchesItsClosedFormAndVanishesOutsideTheWake) {
+  // Powles (1983) in column radii xb, yb: CD / sqrt(rb) cos^2(pi/2 yb / sqrt(rb)), rb = |(xb, yb)|
+  aero::Column c{0.2, 0.0, 10.0, 0.0};
+  c.shadow = true;
+  const double cd = 0.9;
+  const double xb = 40.0, yb = 3.0;  // 4 m behind the axis, 0.3 m across
+  const double rb = std::hypot(xb, yb);
+  const double shape = std::cos(0.5 * core::pi * yb / std::sqrt(rb));
+  EXPECT_NEAR(aero::column_shadow(c, cd, {4.0, 5.0, 0.3}), cd / std::sqrt(rb) * shape * shape,
+              1e-15);
+  EXPECT_NEAR(aero::column_shadow(c, cd, {4.0, 5.0, 0.0}), cd / std::sqrt(40.0), 1e-15);
+  EXPECT_EQ(aero::column_shadow(c, cd, {-4.0, 5.0, 0.0}), 0.0);  // upwind of the column
+  EXPECT_EQ(aero::column_shadow(c, cd, {4.0, 10.5, 0.0}), 0.0);  // above its top
+  EXPECT_EQ(aero::column_shadow(c, cd, {4.0, -0.5, 0.0}), 0.0);  // below its bottom
+  EXPECT_EQ(aero::column_shadow(c, cd, {4.0, 5.0, 0.64}), 0.0);  // outside the wake's width
+  EXPECT_EQ(aero::column_shadow(c, cd, {0.05, 5.0, 0.0}), 0.5);  // capped close behind it
+  c.shadow = false;
+  EXPECT_EQ(aero::column_shadow(c, cd, {4.0, 5.0, 0.0}), 0.0);  // off unless asked for
+}
+
+TEST(ColumnShadow, DeficitIntegratedAcrossTheFarWakeIsTheDragsMomentumDeficit) {
+  // Far behind the column (rb -> xb) int u_def dy = U CD (D/2) int_{-1}^{1} cos^2(pi t / 2) dt
+  // sqrt(xb) / sqrt(xb) = U CD D / 2: the momentum flux deficit rho U^2 CD D / 2 is the drag per
+  // length. Midpoint rule over the wake's width; the remainder is the rb = sqrt(xb^2 + yb^2)
+  // correction, O(yb^2 / xb^2) = O(1 / xb) across a width yb ~ sqrt(xb).
+  aero::Column c{0.3, 0.0, 10.0, 1.2};
+  c.shadow = true;
+  for (double xb : {100.0, 1000.0, 10000.0}) {
+    const double x = xb * 0.15;
+    const double half_width = 1.1 * std::sqrt(xb) * 0.15;
+    constexpr int n = 20000;
+    const double h = 2.0 * half_width / n;
+    double sum = 0.0;
+    for (int k = 0; k < n; ++k)
+      sum += aero::column_shadow(c, c.cd, {x, 5.0, -half_width + (k + 0.5) * h}) * h;
+    EXPECT_NEAR(sum / (0.5 * c.cd * c.diameter), 1.0, 2.0 / xb) << "xb " << xb;
+  }
+}
+
+TEST(ColumnShadow, ShadesTheFreeStreamOfAnElementDownwindOfTheColumnOnly) {
+  aero::AeroParams p;
+  p.chord = 0.5;
+  const aero::OperatingPoint op{4.0, 6.0, 0.01};
+  aero::Column c{0.1, 0.0, 10.0, 0.0};  // cd auto: Re = 6 * 0.1 / nu
+  c.shadow = true;
+  const double cd = aero::column_drag_cd(c, 6.0, p.kinematic_viscosity);
+  EXPECT_DOUBLE_EQ(cd, aero::cylinder_cd(6.0 * 0.1 / p.kinematic_viscosity));
+  for (double theta_deg : {270.0, 90.0}) {  // x_in = -r sin(theta): downwind at 270 deg
+    const Vertical el{core::deg_to_rad(theta_deg), 2.0};
+    p.shadow_column = aero::Column{};
+    const aero::ElementKinematics open =
+        aero::element_kinematics(el.a(), el.b(), el.mid(), el.theta, p, op, nullptr, 0);
+    p.shadow_column = c;
+    const aero::ElementKinematics shaded =
+        aero::element_kinematics(el.a(), el.b(), el.mid(), el.theta, p, op, nullptr, 0);
+    // the midpoint 2 m behind the axis on the wake's centre line: xb = 40
+    const double expected = theta_deg == 270.0 ? 6.0 * cd / std::sqrt(40.0) : 0.0;
+    EXPECT_NEAR(open.u_kin_in.x() - shaded.u_kin_in.x(), expected, 1e-13) << theta_deg;
+    EXPECT_EQ(open.u_kin_in.y(), shaded.u_kin_in.y());
+    EXPECT_EQ(open.u_kin_in.z(), shaded.u_kin_in.z());
+  }
 }

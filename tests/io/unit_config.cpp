@@ -323,6 +323,17 @@ TEST(Config, BladeAttachmentAndLossesAreReadInSiAndValidated) {
   EXPECT_EQ(c.aero.losses.joints[0].drag_area, 0.01);
   EXPECT_EQ(c.aero.losses.column.cd, 0.0);                         // auto: the cylinder's CD(Re)
   EXPECT_DOUBLE_EQ(c.aero.losses.column.z_top, c.path->height());  // default: the rotor's height
+  EXPECT_FALSE(c.aero.losses.column.shadow);                       // default: no shadow
+  EXPECT_FALSE(p.shadow_column.shadow);
+  // the shadow: the column as given reaches the blade sections' free stream
+  const io::Case s = io::load_case_from_string(
+      std::string(kGood) +
+          "aero:\n  airfoil: x.dat\n  losses: {column: {diameter_m: 0.4, cd: 0.8, shadow: "
+          "powles}}\n",
+      "case.yaml");
+  EXPECT_TRUE(s.aero.params.shadow_column.shadow);
+  EXPECT_EQ(s.aero.params.shadow_column.diameter, 0.4);
+  EXPECT_EQ(s.aero.params.shadow_column.cd, 0.8);
   // defaults: the quarter chord, no curvature, no losses
   const io::Case d =
       io::load_case_from_string(std::string(kGood) + "aero: {airfoil: x.dat}\n", "case.yaml");

@@ -96,6 +96,8 @@ mk mount 's|^aero:|aero:\n  mount_x_over_c: -0.1|'
 check mount aero.mount_x_over_c -- "$cfgdir/.bad-mount.yaml"
 mk strut 's|^aero:|aero:\n  losses: {struts: [{z_m: 1, r_inner_m: 0, r_outer_m: 4, chord_m: 0.2, cd: -1}]}|'
 check strut "aero.losses.struts[0].cd" -- "$cfgdir/.bad-strut.yaml"
+mk shadow 's|^aero:|aero:\n  losses: {column: {diameter_m: 0.4, shadow: wake}}|'
+check shadow "aero.losses.column.shadow" -- "$cfgdir/.bad-shadow.yaml"
 
 # --- issue 13, one check per class
 small=(--revs 1 --steps-per-rev 8 --elements 4)
