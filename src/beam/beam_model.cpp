@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <unsupported/Eigen/AutoDiff>
 
+#include "beam/mixed_system.hpp"
+#include "beam/model_derivative.hpp"
 #include "beam/saddle_solver.hpp"
 #include "core/error.hpp"
 #include "core/quadrature.hpp"
@@ -95,14 +98,44 @@ std::vector<double> make_mesh(const geometry::BladePath& path,
   return s;
 }
 
+/// The section constants the element matrices use, in a scalar type S: double, or a forward-mode
+/// dual number carrying their derivative with respect to one parameter (section_derivative()).
+template <class S>
+struct SectionT {
+  S EA, EI_flat, EI_edge, GJ, GA_flat, GA_edge, mass, x_alpha, x_n, r_alpha, lambda, chord;
+  S semichord() const { return 0.5 * chord; }
+};
+
+using Dual = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
+
+SectionT<double> plain(const section::SectionProperties& p) {
+  return {p.EA,   p.EI_flat, p.EI_edge, p.GJ,      p.GA_flat, p.GA_edge,
+          p.mass, p.x_alpha, p.x_n,     p.r_alpha, p.lambda,  p.chord};
+}
+
+/// p with the direction dp: every field a dual number (value, derivative).
+SectionT<Dual> dual(const section::SectionProperties& p, const section::SectionProperties& dp) {
+  auto d = [](double v, double dv) { return Dual(v, Eigen::Matrix<double, 1, 1>(dv)); };
+  return {d(p.EA, dp.EA),           d(p.EI_flat, dp.EI_flat), d(p.EI_edge, dp.EI_edge),
+          d(p.GJ, dp.GJ),           d(p.GA_flat, dp.GA_flat), d(p.GA_edge, dp.GA_edge),
+          d(p.mass, dp.mass),       d(p.x_alpha, dp.x_alpha), d(p.x_n, dp.x_n),
+          d(p.r_alpha, dp.r_alpha), d(p.lambda, dp.lambda),   d(p.chord, dp.chord)};
+}
+
+template <class S>
+using Mat6T = Eigen::Matrix<S, 6, 6>;
+template <class S>
+using Vec6T = Eigen::Matrix<S, 6, 1>;
+
 /// Z_FF of SPEC §2.2 (compliance, negative definite). SPEC writes it with EIyy about the shear
 /// centre (the reference axis), EIyy = EIyy_c + EA e^2, where the section carries EIyy_c about
 /// the neutral centre (section/properties.hpp). Then a0 = EIyy/EIyy_c, a0/EIyy = 1/EIyy_c and
 /// a0/EA = 1/EA + e^2/EIyy_c: with no axial force the edgewise stiffness is the centroidal one.
-Mat6 z_ff(const section::SectionProperties& p) {
-  const double e = p.semichord() * p.x_n;
-  const double inv_ei_c = 1.0 / p.EI_edge;  // a0 / EIyy
-  Mat6 Z = Mat6::Zero();
+template <class S>
+Mat6T<S> z_ff(const SectionT<S>& p) {
+  const S e = p.semichord() * p.x_n;
+  const S inv_ei_c = 1.0 / p.EI_edge;  // a0 / EIyy
+  Mat6T<S> Z = Mat6T<S>::Zero();
   Z(kQ1, kQ1) = -1.0 / p.GA_flat;
   Z(kM1, kM1) = -inv_ei_c;
   Z(kQ2, kQ2) = -1.0 / p.GA_edge;
@@ -126,23 +159,24 @@ Mat6 z_fd(double kappa) {
   return Z;
 }
 
+template <class S>
 struct Inertia {
-  Mat6 M;     ///< section mass matrix [kg/m ...]
-  Mat6 C1;    ///< Coriolis per unit Omega
-  Mat6 KD1;   ///< softening per unit Omega^2
-  Vec6 fss1;  ///< steady centrifugal f_ss per unit Omega^2 (eq. 2.19 with the v entry)
+  Mat6T<S> M;     ///< section mass matrix [kg/m ...]
+  Mat6T<S> C1;    ///< Coriolis per unit Omega
+  Mat6T<S> KD1;   ///< softening per unit Omega^2
+  Vec6T<S> fss1;  ///< steady centrifugal f_ss per unit Omega^2 (eq. 2.19 with the v entry)
 };
 
 /// Section inertia matrices of SPEC §2.4.
-Inertia section_inertia(const section::SectionProperties& p, const geometry::PathPoint& pt,
-                        bool thesis44) {
-  const double m = p.mass;
-  const double b = p.semichord();
-  const double bx = b * p.x_alpha;
-  const double br2 = b * b * p.r_alpha * p.r_alpha;
+template <class S>
+Inertia<S> section_inertia(const SectionT<S>& p, const geometry::PathPoint& pt, bool thesis44) {
+  const S m = p.mass;
+  const S b = p.semichord();
+  const S bx = b * p.x_alpha;
+  const S br2 = b * b * p.r_alpha * p.r_alpha;
   const double sp = std::sin(pt.phi);
   const double cp = std::cos(pt.phi);
-  Inertia I;
+  Inertia<S> I;
   I.M.setZero();
   I.M(0, 0) = 1.0;
   I.M(0, 5) = -bx;
@@ -151,7 +185,7 @@ Inertia section_inertia(const section::SectionProperties& p, const geometry::Pat
   I.M(1, 4) = bx;
   I.M(4, 1) = bx;
   I.M(2, 2) = 1.0;
-  I.M(3, 3) = (thesis44 ? (1.0 - p.lambda * p.lambda) : (1.0 - p.lambda)) * br2;
+  I.M(3, 3) = (thesis44 ? S(1.0 - p.lambda * p.lambda) : S(1.0 - p.lambda)) * br2;
   I.M(4, 4) = 1.0;
   I.M(5, 5) = bx * bx + br2;
   I.M *= m;
@@ -172,17 +206,17 @@ Inertia section_inertia(const section::SectionProperties& p, const geometry::Pat
   I.C1 *= m;
 
   // K_D = -T^T P T: T maps yD to the mass-centre displacement, P = I - j j^T in <e1, e2, e3>.
-  Eigen::Matrix<double, 3, 6> T = Eigen::Matrix<double, 3, 6>::Zero();
+  Eigen::Matrix<S, 3, 6> T = Eigen::Matrix<S, 3, 6>::Zero();
   T(0, kU) = 1.0;
   T(0, kAlpha) = -bx;
   T(1, kV) = 1.0;
   T(2, kChi1) = bx;
   T(2, kW) = 1.0;
-  Eigen::Matrix3d P;
+  Eigen::Matrix<S, 3, 3> P;
   P << sp * sp, 0.0, -sp * cp,  //
       0.0, 1.0, 0.0,            //
       -sp * cp, 0.0, cp * cp;
-  I.KD1 = -m * T.transpose() * P * T;
+  I.KD1 = -m * (T.transpose() * P * T);
   if (thesis44) I.KD1(3, 3) = -m * bx * bx;
 
   I.fss1 << pt.r * sp, -bx * pt.r * cp, -bx, 0.0, -pt.r * cp, -bx * pt.r * sp;
@@ -225,13 +259,46 @@ Eigen::Index f_index(int node) {
 /// Consistent gravity load of a section (the applied force per length at the shear centre, SPEC
 /// §2.4's order f1 m1 f2 m2 f3 m3): m g (-j) with -j = cos(phi) e1 + sin(phi) e3, acting at the
 /// mass centre b x_alpha e2, whose moment about the shear centre is b x_alpha e2 x (-m g j).
-Vec6 gravity_load(const section::SectionProperties& p, const geometry::PathPoint& pt, double g) {
-  const double bx = p.semichord() * p.x_alpha;
+template <class S>
+Vec6T<S> gravity_load(const SectionT<S>& p, const geometry::PathPoint& pt, double g) {
+  const S bx = p.semichord() * p.x_alpha;
   const double sp = std::sin(pt.phi);
   const double cp = std::cos(pt.phi);
-  Vec6 f;
-  f << cp, bx * sp, 0.0, 0.0, sp, -bx * cp;
-  return p.mass * g * f;
+  Vec6T<S> f;
+  f << S(cp), bx * sp, S(0.0), S(0.0), S(sp), -bx * cp;
+  return (p.mass * g) * f;
+}
+
+/// Everything the element loop takes from a section at a quadrature point.
+template <class S>
+struct SectionBlocks {
+  Mat6T<S> Zff;
+  Inertia<S> in;
+  Vec6T<S> fg;
+  S mass;
+};
+
+template <class S>
+SectionBlocks<S> section_blocks(const SectionT<S>& p, const geometry::PathPoint& pt,
+                                const BeamOptions& options) {
+  SectionBlocks<S> b{z_ff(p), section_inertia(p, pt, options.thesis_inertia44), Vec6T<S>::Zero(),
+                     p.mass};
+  if (options.gravity > 0.0) b.fg = gravity_load(p, pt, options.gravity);
+  return b;
+}
+
+/// The derivative parts of dual blocks.
+SectionBlocks<double> derivative_part(const SectionBlocks<Dual>& d) {
+  auto der = [](const Dual& x) { return x.derivatives()(0); };
+  SectionBlocks<double> b;
+  b.Zff = d.Zff.unaryExpr(der);
+  b.in.M = d.in.M.unaryExpr(der);
+  b.in.C1 = d.in.C1.unaryExpr(der);
+  b.in.KD1 = d.in.KD1.unaryExpr(der);
+  b.in.fss1 = d.in.fss1.unaryExpr(der);
+  b.fg = d.fg.unaryExpr(der);
+  b.mass = der(d.mass);
+  return b;
 }
 
 /// K_DD of a tension given at the nodes (SPEC §2.3: -int N^T Z_DD N ds with Z_DD = -tau0).
@@ -263,14 +330,19 @@ SparseMatrix tension_stiffening(const BeamModel& model, const Eigen::VectorXd& t
 }
 
 /// The element loop: K_FF, K_FD, M, C1, KD1 and the loads, with clamped ends (D unknowns at the
-/// interior nodes) or free ends (D unknowns at every node).
+/// interior nodes) or free ends (D unknowns at every node). With `dsections` given (the stations'
+/// derivatives with respect to a parameter, at the model's stations) it assembles the exact
+/// derivatives instead: the section constants at a point are linear in the stations'
+/// (SectionTable::at), the blocks are differentiated in forward mode (dual numbers through z_ff,
+/// section_inertia and gravity_load), and K_FD, which holds no section constant, is zero.
 struct BladeMatrices {
   SparseMatrix K_FF, K_FD, M, C1, KD1;
   Eigen::VectorXd f_ss1, f_g;
   double mass = 0.0;
 };
 
-BladeMatrices assemble_blade(const BeamModel& model, bool free_ends, bool* uniform_mass) {
+BladeMatrices assemble_blade(const BeamModel& model, bool free_ends, bool* uniform_mass,
+                             const section::SectionTable* dsections = nullptr) {
   const BeamOptions& options = model.options;
   const int n = model.elements();
   const Eigen::Index nd = free_ends ? 6 * static_cast<Eigen::Index>(n + 1) : model.nD();
@@ -293,10 +365,19 @@ BladeMatrices assemble_blade(const BeamModel& model, bool free_ends, bool* unifo
       const section::SectionProperties sp = model.section_at(s);
       if (uniform_mass != nullptr && std::abs(sp.mass - mass0) > 1e-12 * mass0)
         *uniform_mass = false;
-      out.mass += w * sp.mass;
-      const Mat6 Zff = z_ff(sp);
-      const Mat6 Zfd = z_fd(pt.kappa);
-      const Inertia in = section_inertia(sp, pt, options.thesis_inertia44);
+      SectionBlocks<double> sb;
+      if (dsections != nullptr) {
+        section::SectionProperties dp = dsections->at(s / model.length());
+        if (!options.mass_offset) dp.x_alpha = 0.0;
+        sb = derivative_part(section_blocks(dual(sp, dp), pt, options));
+      } else {
+        sb = section_blocks(plain(sp), pt, options);
+      }
+      out.mass += w * sb.mass;
+      const Mat6& Zff = sb.Zff;
+      const Mat6 Zfd = dsections != nullptr ? Mat6(Mat6::Zero()) : z_fd(pt.kappa);
+      const Mat6 I6 = dsections != nullptr ? Mat6(Mat6::Zero()) : Mat6(Mat6::Identity());
+      const Inertia<double>& in = sb.in;
       const double N[2] = {0.5 * (1.0 - xi), 0.5 * (1.0 + xi)};
       const double dN[2] = {-1.0 / h, 1.0 / h};
       for (int i = 0; i < 2; ++i) {
@@ -307,14 +388,13 @@ BladeMatrices assemble_blade(const BeamModel& model, bool free_ends, bool* unifo
           const Eigen::Index Dj = d_index(e + j, n, free_ends);
           const double nn = w * N[i] * N[j];
           kff.add(Fi, Fj, nn * Zff);
-          kfd.add(Fi, Dj, w * N[i] * (dN[j] * Mat6::Identity() + N[j] * Zfd));
+          kfd.add(Fi, Dj, w * N[i] * (dN[j] * I6 + N[j] * Zfd));
           mass.add(Di, Dj, nn * in.M);
           cor.add(Di, Dj, nn * in.C1);
           kd.add(Di, Dj, nn * in.KD1);
         }
         if (Di >= 0) out.f_ss1.segment<6>(Di) -= w * N[i] * in.fss1;
-        if (Di >= 0 && options.gravity > 0.0)
-          out.f_g.segment<6>(Di) += w * N[i] * gravity_load(sp, pt, options.gravity);
+        if (Di >= 0 && options.gravity > 0.0) out.f_g.segment<6>(Di) += w * N[i] * sb.fg;
       }
     }
   }
@@ -507,6 +587,84 @@ double axial_strain(const section::SectionProperties& p, double tau, double M1, 
 double axial_stress(const section::SectionProperties& p, double tau, double M1, double M2, double x,
                     double y) {
   return p.youngs_modulus * axial_strain(p, tau, M1, M2, x, y);
+}
+
+}  // namespace vawt::beam
+
+namespace vawt::beam {
+
+ModelDerivative section_derivative(const BeamModel& model, const section::SectionTable& dsections) {
+  const auto& st = model.sections.stations();
+  const auto& dst = dsections.stations();
+  bool same = st.size() == dst.size();
+  for (std::size_t i = 0; same && i < st.size(); ++i)
+    same = st[i].s_over_l == dst[i].s_over_l;
+  if (!same) {
+    throw InputError("section derivative", std::to_string(dst.size()) + " stations",
+                     "the model's " + std::to_string(st.size()) + " stations at the same s/l");
+  }
+  const int n = model.elements();
+  BladeMatrices a = assemble_blade(model, false, nullptr, &dsections);
+  ModelDerivative d;
+  d.K_FF = std::move(a.K_FF);
+  d.K_FD = SparseMatrix(model.nF(), model.nD());
+  d.M = std::move(a.M);
+  d.C1 = std::move(a.C1);
+  d.KD1 = std::move(a.KD1);
+  d.f_ss1 = std::move(a.f_ss1);
+  d.f_g = std::move(a.f_g);
+  d.blade_mass = a.mass;
+
+  d.tau0_node1 = Eigen::VectorXd::Zero(n + 1);
+  d.tau0_g = Eigen::VectorXd::Zero(n + 1);
+  const Eigen::Index nF = model.nF();
+  const Eigen::Index nD = model.nD();
+  const bool closed = model.tension_used == TensionModel::kClosedForm;
+  const bool gravity = model.options.gravity > 0.0;
+  if (closed || gravity) {
+    for (int i = 0; i <= n && closed; ++i) {
+      const double s = model.s_node[static_cast<std::size_t>(i)];
+      const double dmass = dsections.at(s / model.length()).mass;
+      d.tau0_node1(i) = model.tau0_node1(i) * dmass / model.section_at(s).mass;
+    }
+  }
+  if (!closed || gravity) {
+    // S0 [x] = [0; f]: the build's static solves (omega = 1 and 0 with no rotating term);
+    // S0 dx = [-dK_FF xF; df] (S0's only section-dependent block is K_FF).
+    SaddlePointSolver solver(model);
+    SaddlePointSolver::Coefficients c;
+    c.kddg = 0.0;
+    solver.factorize(c, "derivative of the static prestress");
+    auto dtension = [&](const Eigen::VectorXd& f, const Eigen::VectorXd& df) {
+      Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nF + nD);
+      rhs.tail(nD) = f;
+      const Eigen::VectorXd x = solver.solve(rhs);
+      rhs.head(nF) = -(d.K_FF * x.head(nF));
+      rhs.tail(nD) = df;
+      const Eigen::VectorXd dx = solver.solve(rhs);
+      Eigen::VectorXd dtau(n + 1);
+      for (int i = 0; i <= n; ++i)
+        dtau(i) = dx(6 * i + kTau);
+      return dtau;
+    };
+    if (!closed) d.tau0_node1 = dtension(model.f_ss1, d.f_ss1);
+    if (gravity) d.tau0_g = dtension(model.f_g, d.f_g);
+  }
+  d.KDD1 = tension_stiffening(model, d.tau0_node1);
+  d.KDDg = tension_stiffening(model, d.tau0_g);
+  return d;
+}
+
+MixedSystem derivative_system(const BeamModel& model, const ModelDerivative& d) {
+  MixedSystem s = full_system(model);
+  s.K_FF = d.K_FF;
+  s.K_FD = d.K_FD;
+  s.M = d.M;
+  s.C1 = d.C1;
+  s.KD1 = d.KD1;
+  s.KDD1 = d.KDD1;
+  s.KDDg = d.KDDg;
+  return s;
 }
 
 }  // namespace vawt::beam

@@ -5,6 +5,7 @@
 #include <memory>
 #include <set>
 
+#include "beam/model_derivative.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"
 #include "drivers/setup.hpp"
@@ -18,6 +19,7 @@ namespace vawt::drivers {
 
 namespace {
 const char* const kRotorSpeedKey = "rotor.rotor_speed_rpm";
+const char* const kSectionPrefix = "section.";
 }  // namespace
 
 void check_sensitivity_keys(const io::Case& c, const std::vector<std::string>& keys) {
@@ -49,12 +51,117 @@ io::Case load_case_set(const std::string& config_path, const std::vector<io::Key
 
 namespace {
 
+/// sum_i weights[i] tables[i], station by station and field by field: the derivative of the
+/// section constants from tables built at perturbed values (same stations, same positions).
+section::SectionTable combine_sections(const std::vector<double>& weights,
+                                       const std::vector<const section::SectionTable*>& tables,
+                                       const std::string& what) {
+  std::vector<section::SectionTable::Station> out = tables.front()->stations();
+  for (section::SectionTable::Station& st : out) {
+    st.props = section::SectionProperties{};
+    st.props.lambda = 0.0;  // a derivative: every field from 0 (the default lambda is 1)
+  }
+  for (std::size_t t = 0; t < tables.size(); ++t) {
+    const auto& in = tables[t]->stations();
+    if (in.size() != out.size()) {
+      throw core::NumericalError(what + ": the perturbed sections have another station count");
+    }
+    const double w = weights[t];
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      if (in[i].s_over_l != out[i].s_over_l) {
+        throw core::NumericalError(what + ": a perturbed station moved along the blade");
+      }
+      const section::SectionProperties& a = in[i].props;
+      section::SectionProperties& d = out[i].props;
+      for (auto f :
+           {&section::SectionProperties::EA, &section::SectionProperties::EI_flat,
+            &section::SectionProperties::EI_edge, &section::SectionProperties::GJ,
+            &section::SectionProperties::GA_flat, &section::SectionProperties::GA_edge,
+            &section::SectionProperties::mass, &section::SectionProperties::x_alpha,
+            &section::SectionProperties::x_n, &section::SectionProperties::r_alpha,
+            &section::SectionProperties::lambda, &section::SectionProperties::d0,
+            &section::SectionProperties::chord, &section::SectionProperties::youngs_modulus,
+            &section::SectionProperties::x_te}) {
+        d.*f += w * a.*f;
+      }
+    }
+  }
+  return section::SectionTable(std::move(out));
+}
+
 /// The system the engine solves for a case: the blade's full system, or the whole rotor's.
 beam::MixedSystem system_of(const io::Case& c, const beam::BeamModel& m) {
   return c.rotor.enabled ? beam::build_rotor_model(m, c.rotor).system : beam::full_system(m);
 }
 
 }  // namespace
+
+SystemDerivative system_derivative(const io::Case& c, const io::Overrides& o, const ModalStudy& s,
+                                   const std::string& key, const std::vector<io::KeyValue>& set,
+                                   bool difference_of_matrices) {
+  const bool rotor = s.rotor != nullptr;
+  const std::string what = "--sensitivity " + key;
+  auto values_with = [&](double value) {
+    std::vector<io::KeyValue> values;
+    for (const io::KeyValue& kv : set)
+      if (kv.key != key) values.push_back(kv);
+    values.push_back({key, value});
+    return values;
+  };
+  auto rebuilt = [&](double value) {
+    io::Case cp = io::load_case_with(c.config_path, values_with(value));
+    io::validate_structure(cp);
+    io::apply_overrides(cp, o);
+    return system_of(cp, blade_model(cp));
+  };
+  // a section key on a blade: only the section constants are rebuilt (section::build_sections)
+  auto sections_at = [&](double value) {
+    io::Case cp = io::load_case_with(c.config_path, values_with(value));
+    io::validate_structure(cp);
+    return cp.sections;
+  };
+  SystemDerivative out;
+  out.value = io::config_number(c.config_path, key, set);
+  if (key == kRotorSpeedKey) {
+    out.method = "analytic";
+    return out;
+  }
+  const bool relative = out.value != 0.0;  // 0 may be the edge of the key's range: one-sided
+  out.step = relative ? kRelativeStep * std::abs(out.value) : kAbsoluteStep;
+  const double h = out.step;
+  if (!difference_of_matrices && !rotor && key.rfind(kSectionPrefix, 0) == 0) {
+    // exact matrices and prestress (beam/model_derivative.hpp) of the difference of the section
+    // constants alone
+    section::SectionTable dt;
+    if (relative) {
+      out.method = "analytic_of_central_difference_of_sections";
+      const section::SectionTable plus = sections_at(out.value + h);
+      const section::SectionTable minus = sections_at(out.value - h);
+      dt = combine_sections({0.5 / h, -0.5 / h}, {&plus, &minus}, what);
+    } else {
+      out.method = "analytic_of_forward_difference_of_sections";
+      const section::SectionTable at1 = sections_at(h);
+      const section::SectionTable at2 = sections_at(2.0 * h);
+      dt = combine_sections({-1.5 / h, 2.0 / h, -0.5 / h}, {&s.model.sections, &at1, &at2}, what);
+    }
+    out.system = beam::derivative_system(s.model, beam::section_derivative(s.model, dt));
+    return out;
+  }
+  const beam::MixedSystem base = rotor ? s.rotor->system : beam::full_system(s.model);
+  if (relative) {
+    out.method = "central_difference_of_matrices";
+    const beam::MixedSystem plus = rebuilt(out.value + h);
+    const beam::MixedSystem minus = rebuilt(out.value - h);
+    out.system = modal::difference_of_systems({0.5 / h, -0.5 / h}, {&plus, &minus}, base, what);
+  } else {
+    out.method = "forward_difference_of_matrices";
+    const beam::MixedSystem at1 = rebuilt(h);
+    const beam::MixedSystem at2 = rebuilt(2.0 * h);
+    out.system = modal::difference_of_systems({-1.5 / h, 2.0 / h, -0.5 / h}, {&base, &at1, &at2},
+                                              base, what);
+  }
+  return out;
+}
 
 SensitivityStudy run_sensitivities(const io::Case& c, const io::Overrides& o, const ModalStudy& s,
                                    const std::vector<std::string>& keys,
@@ -64,43 +171,18 @@ SensitivityStudy run_sensitivities(const io::Case& c, const io::Overrides& o, co
   const modal::ModalSettings& ms = c.modal.modal;
   const bool rotor = s.rotor != nullptr;
   const beam::MixedSystem base = rotor ? s.rotor->system : beam::full_system(s.model);
-  auto rebuilt = [&](const std::string& key, double value) {
-    std::vector<io::KeyValue> values;
-    for (const io::KeyValue& kv : set)
-      if (kv.key != key) values.push_back(kv);
-    values.push_back({key, value});
-    io::Case cp = io::load_case_with(c.config_path, values);
-    io::validate_structure(cp);
-    io::apply_overrides(cp, o);
-    return system_of(cp, blade_model(cp));
-  };
 
   // the derivatives of the speed-independent matrices, once per key
   std::vector<KeySensitivity> proto;
   std::vector<beam::MixedSystem> dsys;
   for (const std::string& key : keys) {
+    SystemDerivative sd = system_derivative(c, o, s, key, set);
     KeySensitivity k;
     k.key = key;
-    k.value = io::config_number(c.config_path, key, set);
-    if (key == kRotorSpeedKey) {
-      k.method = "analytic";
-      dsys.emplace_back();
-    } else if (k.value != 0.0) {
-      k.method = "central_difference_of_matrices";
-      k.step = kRelativeStep * std::abs(k.value);
-      const beam::MixedSystem plus = rebuilt(key, k.value + k.step);
-      const beam::MixedSystem minus = rebuilt(key, k.value - k.step);
-      dsys.push_back(modal::difference_of_systems({0.5 / k.step, -0.5 / k.step}, {&plus, &minus},
-                                                  base, "--sensitivity " + key));
-    } else {  // 0 may be the edge of the key's range (a mass, an offset): one-sided
-      k.method = "forward_difference_of_matrices";
-      k.step = kAbsoluteStep;
-      const beam::MixedSystem at1 = rebuilt(key, k.step);
-      const beam::MixedSystem at2 = rebuilt(key, 2.0 * k.step);
-      const double w = 0.5 / k.step;
-      dsys.push_back(modal::difference_of_systems({-3.0 * w, 4.0 * w, -w}, {&base, &at1, &at2},
-                                                  base, "--sensitivity " + key));
-    }
+    k.value = sd.value;
+    k.step = sd.step;
+    k.method = sd.method;
+    dsys.push_back(std::move(sd.system));
     proto.push_back(std::move(k));
   }
 

@@ -29,6 +29,7 @@
 #include "io/config_keys.hpp"
 #include "modal/eigen_solver.hpp"
 #include "modal/rotor_modes.hpp"
+#include "modal/sensitivity.hpp"
 #include "test_util.hpp"
 
 using namespace vawt;
@@ -101,6 +102,84 @@ TEST(Sensitivity17m, EveryKeyKindAgainstWholeToolFiniteDifferences) {
       kConfig, {"section.chord_m", "section.wall_thickness_m", "geometry.equator_radius_m",
                 "section.material.youngs_modulus_pa", "section.material.density_kg_m3",
                 "rotor.rotor_speed_rpm"});
+}
+
+TEST(Sensitivity17m, StationKeysAgainstWholeToolFiniteDifferences) {
+  // Keys of single stations (walls, chord, spar, a modulus) of a four-station blade: the analytic
+  // path's interpolation of the stations' derivatives and its static prestress along the span.
+  check_against_finite_differences(
+      test::source_path("configs/optimize-17m-stations.yaml"),
+      {"section.stations[1].wall_thickness_m", "section.stations[2].chord_m",
+       "section.stations[0].spar.wall_thickness_m", "section.stations[3].spar.end_x_over_c",
+       "section.stations[1].material.shear_modulus_pa"});
+}
+
+TEST(Sensitivity17m, AnalyticMatricesAgainstTheDifferenceOfRebuiltMatrices) {
+  // dQ/dp of the analytic path (exact matrices and prestress of the section constants'
+  // difference) against the central difference of the assembled matrices of rebuilt models (the
+  // cross-check path), block by block, and the frequency derivatives of both. Both share the
+  // section constants' difference; the rebuilt matrices add their own truncation (the blocks are
+  // polynomial or rational in the constants: (h/p)^2 = 1e-8 of the block's derivative) and
+  // round-off, eps ||X|| / (h/p) = 1e-12 ||X|| / |p| for an assembled block and, for the
+  // prestress KDD1, the static solve's relative accuracy (about 1e-12, measured) over 2h/p:
+  // 1e-8 ||X|| / |p| (what a modulus moves KDD1 by is at that floor: the tension of the blade
+  // hardly depends on its stiffness). 1e-6 of each block (and of each frequency derivative)
+  // bounds them. The spar's end: the shell's panels are cut where the spar ends, so the section
+  // constants are only piecewise smooth in end_x_over_c and the rebuilt matrices' truncation
+  // reaches 1.5e-6 (measured); 1e-5 there.
+  struct Case {
+    std::string config;
+    std::vector<std::string> keys;
+  };
+  const std::vector<Case> cases = {
+      {kConfig,
+       {"section.chord_m", "section.wall_thickness_m", "section.thickness_ratio",
+        "section.material.youngs_modulus_pa", "section.material.shear_modulus_pa",
+        "section.material.density_kg_m3"}},
+      {test::source_path("configs/optimize-17m-stations.yaml"),
+       {"section.stations[1].wall_thickness_m", "section.stations[2].chord_m",
+        "section.stations[0].spar.wall_thickness_m", "section.stations[3].spar.end_x_over_c"}}};
+  for (const Case& cs : cases) {
+    const io::Case c = prepared(io::load_case(cs.config));
+    drivers::ModalStudy s;
+    s.model = drivers::blade_model(c);
+    s.operating = solve(c);
+    const modal::Pencil q =
+        modal::pencil(beam::full_system(s.model), io::rotor_speed(c), c.modal.modal);
+    const modal::EigenSensitivity sens(q, s.operating.modes);
+    for (const std::string& key : cs.keys) {
+      const double rel = key.find("end_x_over_c") != std::string::npos ? 1e-5 : 1e-6;
+      const drivers::SystemDerivative a = drivers::system_derivative(c, reduced(), s, key);
+      const drivers::SystemDerivative m =
+          drivers::system_derivative(c, reduced(), s, key, {}, true);
+      EXPECT_EQ(a.method, "analytic_of_central_difference_of_sections") << key;
+      EXPECT_EQ(m.method, "central_difference_of_matrices") << key;
+      const beam::MixedSystem& base = beam::full_system(s.model);
+      auto block = [&](const beam::SparseMatrix& x, const beam::SparseMatrix& y,
+                       const beam::SparseMatrix& b, const char* name) {
+        const double diff = Eigen::MatrixXd(x - y).norm();
+        const double ref = Eigen::MatrixXd(y).norm();
+        const double floor = (std::string(name) == "KDD1" ? 1e-8 : 1e-12);
+        EXPECT_LE(diff, rel * ref + floor * Eigen::MatrixXd(b).norm() / std::abs(a.value))
+            << key << " " << name << ": |d| = " << ref;
+        std::printf("  %-44s %-5s |d| %10.3e  rel diff %.1e\n", key.c_str(), name, ref,
+                    ref > 0.0 ? diff / ref : diff);
+      };
+      block(a.system.K_FF, m.system.K_FF, base.K_FF, "K_FF");
+      block(a.system.K_FD, m.system.K_FD, base.K_FD, "K_FD");
+      block(a.system.M, m.system.M, base.M, "M");
+      block(a.system.C1, m.system.C1, base.C1, "C1");
+      block(a.system.KD1, m.system.KD1, base.KD1, "KD1");
+      block(a.system.KDD1, m.system.KDD1, base.KDD1, "KDD1");
+      const std::vector<modal::ModeSensitivity> da =
+          sens.derivative(modal::pencil(a.system, io::rotor_speed(c), c.modal.modal));
+      const std::vector<modal::ModeSensitivity> dm =
+          sens.derivative(modal::pencil(m.system, io::rotor_speed(c), c.modal.modal));
+      for (std::size_t i = 0; i < da.size(); ++i) {
+        EXPECT_REL_NEAR(da[i].domega, dm[i].domega, rel, "the blocks' agreement");
+      }
+    }
+  }
 }
 
 TEST(Sensitivity17m, WholeRotorWithColumnAgainstWholeToolFiniteDifferences) {
