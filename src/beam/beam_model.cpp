@@ -216,7 +216,7 @@ Inertia<S> section_inertia(const SectionT<S>& p, const geometry::PathPoint& pt, 
   P << sp * sp, 0.0, -sp * cp,  //
       0.0, 1.0, 0.0,            //
       -sp * cp, 0.0, cp * cp;
-  I.KD1 = -m * (T.transpose() * P * T);
+  I.KD1 = -m * T.transpose() * P * T;
   if (thesis44) I.KD1(3, 3) = -m * bx * bx;
 
   I.fss1 << pt.r * sp, -bx * pt.r * cp, -bx, 0.0, -pt.r * cp, -bx * pt.r * sp;
@@ -653,6 +653,59 @@ ModelDerivative section_derivative(const BeamModel& model, const section::Sectio
   d.KDD1 = tension_stiffening(model, d.tau0_node1);
   d.KDDg = tension_stiffening(model, d.tau0_g);
   return d;
+}
+
+section::SectionTable difference_of_sections(
+    const std::vector<double>& weights, const std::vector<const section::SectionTable*>& tables,
+    const std::string& what) {
+  std::vector<section::SectionTable::Station> out = tables.front()->stations();
+  for (section::SectionTable::Station& st : out) {
+    st.props = section::SectionProperties{};
+    st.props.lambda = 0.0;  // a derivative: every field from 0 (the default lambda is 1)
+  }
+  using P = section::SectionProperties;
+  for (std::size_t t = 0; t < tables.size(); ++t) {
+    const auto& in = tables[t]->stations();
+    if (in.size() != out.size()) {
+      throw NumericalError(what + ": the perturbed sections have another station count");
+    }
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      if (in[i].s_over_l != out[i].s_over_l) {
+        throw NumericalError(what + ": a perturbed station moved along the blade");
+      }
+      for (double P::*f : {&P::EA, &P::EI_flat, &P::EI_edge, &P::GJ, &P::GA_flat, &P::GA_edge,
+                           &P::mass, &P::x_alpha, &P::x_n, &P::r_alpha, &P::lambda, &P::d0,
+                           &P::chord, &P::youngs_modulus, &P::x_te}) {
+        out[i].props.*f += weights[t] * in[i].props.*f;
+      }
+    }
+  }
+  return section::SectionTable(std::move(out));
+}
+
+StaticSolution static_solution_derivative(const BeamModel& model, const ModelDerivative& d,
+                                          double omega, const StiffnessTerms& terms,
+                                          const StaticSolution& st) {
+  const Eigen::Index nF = model.nF();
+  const Eigen::Index nD = model.nD();
+  const double w2 = omega * omega;
+  SaddlePointSolver::Coefficients c;
+  c.kd1 = terms.softening ? w2 : 0.0;
+  c.kdd1 = terms.stiffening ? w2 : 0.0;
+  c.kddg = terms.stiffening ? 1.0 : 0.0;
+  SaddlePointSolver solver(model);
+  solver.factorize(c, "derivative of the static solution");
+  const Eigen::VectorXd yD = st.yD.segment(6, nD);
+  const SparseMatrix dKd = c.kd1 * d.KD1 + c.kdd1 * d.KDD1 + c.kddg * d.KDDg;
+  Eigen::VectorXd rhs(nF + nD);
+  rhs.head(nF) = -(d.K_FF * st.yF);
+  rhs.tail(nD) = w2 * d.f_ss1 + d.f_g - dKd * yD;
+  const Eigen::VectorXd dx = solver.solve(rhs);
+  StaticSolution out;
+  out.yF = dx.head(nF);
+  out.yD = Eigen::VectorXd::Zero(6 * (model.elements() + 1));
+  out.yD.segment(6, nD) = dx.tail(nD);
+  return out;
 }
 
 MixedSystem derivative_system(const BeamModel& model, const ModelDerivative& d) {

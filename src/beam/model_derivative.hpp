@@ -31,6 +31,8 @@
 ///   vawt::beam::ModelDerivative d = vawt::beam::section_derivative(model, dtable);
 ///   vawt::beam::MixedSystem ds = vawt::beam::derivative_system(model, d);  // dQ/dp's blocks
 #include <Eigen/Core>
+#include <string>
+#include <vector>
 
 #include "beam/beam_model.hpp"
 #include "beam/mixed_system.hpp"
@@ -49,6 +51,20 @@ struct ModelDerivative {
 /// The derivatives for the stations' derivatives `dsections` (see the file comment). Throws
 /// core::InputError if dsections' stations are not at the model's station positions.
 ModelDerivative section_derivative(const BeamModel& model, const section::SectionTable& dsections);
+
+/// sum_i weights[i] tables[i], station by station and field by field (e.g. (plus - minus) / 2h):
+/// the derivative of the section constants from tables built at perturbed values. Throws
+/// core::NumericalError naming `what` if the tables' stations differ in count or position.
+section::SectionTable difference_of_sections(
+    const std::vector<double>& weights, const std::vector<const section::SectionTable*>& tables,
+    const std::string& what);
+
+/// The derivative of the static solution `st` (solve_static(model, omega, terms), no extra load)
+/// for the derivative d: S d[x] = d[rhs] - dS x with the saddle matrix S of that solve (one
+/// factorization and solve) [the solution's units per unit of p].
+StaticSolution static_solution_derivative(const BeamModel& model, const ModelDerivative& d,
+                                          double omega, const StiffnessTerms& terms,
+                                          const StaticSolution& st);
 
 /// The derivative as a mixed system of the whole blade (full_system's unknowns), for
 /// modal::pencil().

@@ -51,44 +51,6 @@ io::Case load_case_set(const std::string& config_path, const std::vector<io::Key
 
 namespace {
 
-/// sum_i weights[i] tables[i], station by station and field by field: the derivative of the
-/// section constants from tables built at perturbed values (same stations, same positions).
-section::SectionTable combine_sections(const std::vector<double>& weights,
-                                       const std::vector<const section::SectionTable*>& tables,
-                                       const std::string& what) {
-  std::vector<section::SectionTable::Station> out = tables.front()->stations();
-  for (section::SectionTable::Station& st : out) {
-    st.props = section::SectionProperties{};
-    st.props.lambda = 0.0;  // a derivative: every field from 0 (the default lambda is 1)
-  }
-  for (std::size_t t = 0; t < tables.size(); ++t) {
-    const auto& in = tables[t]->stations();
-    if (in.size() != out.size()) {
-      throw core::NumericalError(what + ": the perturbed sections have another station count");
-    }
-    const double w = weights[t];
-    for (std::size_t i = 0; i < out.size(); ++i) {
-      if (in[i].s_over_l != out[i].s_over_l) {
-        throw core::NumericalError(what + ": a perturbed station moved along the blade");
-      }
-      const section::SectionProperties& a = in[i].props;
-      section::SectionProperties& d = out[i].props;
-      for (auto f :
-           {&section::SectionProperties::EA, &section::SectionProperties::EI_flat,
-            &section::SectionProperties::EI_edge, &section::SectionProperties::GJ,
-            &section::SectionProperties::GA_flat, &section::SectionProperties::GA_edge,
-            &section::SectionProperties::mass, &section::SectionProperties::x_alpha,
-            &section::SectionProperties::x_n, &section::SectionProperties::r_alpha,
-            &section::SectionProperties::lambda, &section::SectionProperties::d0,
-            &section::SectionProperties::chord, &section::SectionProperties::youngs_modulus,
-            &section::SectionProperties::x_te}) {
-        d.*f += w * a.*f;
-      }
-    }
-  }
-  return section::SectionTable(std::move(out));
-}
-
 /// The system the engine solves for a case: the blade's full system, or the whole rotor's.
 beam::MixedSystem system_of(const io::Case& c, const beam::BeamModel& m) {
   return c.rotor.enabled ? beam::build_rotor_model(m, c.rotor).system : beam::full_system(m);
@@ -137,12 +99,13 @@ SystemDerivative system_derivative(const io::Case& c, const io::Overrides& o, co
       out.method = "analytic_of_central_difference_of_sections";
       const section::SectionTable plus = sections_at(out.value + h);
       const section::SectionTable minus = sections_at(out.value - h);
-      dt = combine_sections({0.5 / h, -0.5 / h}, {&plus, &minus}, what);
+      dt = beam::difference_of_sections({0.5 / h, -0.5 / h}, {&plus, &minus}, what);
     } else {
       out.method = "analytic_of_forward_difference_of_sections";
       const section::SectionTable at1 = sections_at(h);
       const section::SectionTable at2 = sections_at(2.0 * h);
-      dt = combine_sections({-1.5 / h, 2.0 / h, -0.5 / h}, {&s.model.sections, &at1, &at2}, what);
+      dt = beam::difference_of_sections({-1.5 / h, 2.0 / h, -0.5 / h},
+                                        {&s.model.sections, &at1, &at2}, what);
     }
     out.system = beam::derivative_system(s.model, beam::section_derivative(s.model, dt));
     return out;

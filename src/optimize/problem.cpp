@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "beam/beam_model.hpp"
+#include "beam/model_derivative.hpp"
 #include "beam/rotor_model.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"
@@ -175,20 +176,56 @@ Built build(const Design& c) {
 }
 
 /// The largest static centrifugal axial stress at the hubs (elastic axis and trailing edge) at
-/// rotor speed omega [Pa].
-double root_stress(const beam::BeamModel& model, double omega, const beam::StiffnessTerms& terms) {
+/// rotor speed omega [Pa]. With `d` (a section derivative of the model, beam/model_derivative.hpp,
+/// and `dt` its stations' derivatives) also its derivative in `dstress` [Pa per unit]: the static
+/// solution's derivative and the stress recovery differentiated by hand, at the largest point
+/// (the max is differentiated where it is attained).
+double root_stress(const beam::BeamModel& model, double omega, const beam::StiffnessTerms& terms,
+                   const beam::ModelDerivative* d = nullptr,
+                   const section::SectionTable* dt = nullptr, double* dstress = nullptr) {
   const beam::StaticSolution st = beam::solve_static(model, omega, terms);
-  double smax = 0.0;
+  beam::StaticSolution dst;
+  if (d != nullptr) dst = beam::static_solution_derivative(model, *d, omega, terms, st);
+  double smax = 0.0, dsmax = 0.0;
   for (int node : {0, model.elements()}) {
-    const auto p = model.section_at(model.s_node[static_cast<std::size_t>(node)]);
+    const double s = model.s_node[static_cast<std::size_t>(node)];
+    const auto p = model.section_at(s);
     const double tau = st.yF(6 * node + beam::kTau);
     const double m1 = st.yF(6 * node + beam::kM1);
-    const double m2 = st.yF(6 * node + beam::kM2);
-    for (double xx : {0.0, p.x_te}) {
-      smax = std::max(smax, std::abs(beam::axial_stress(p, tau, m1, m2, xx, 0.0)));
+    for (bool te : {false, true}) {
+      const double xx = te ? p.x_te : 0.0;
+      // y = 0: no flatwise term (M2 drops out)
+      const double sigma = beam::axial_stress(p, tau, m1, 0.0, xx, 0.0);
+      if (std::abs(sigma) <= smax) continue;
+      smax = std::abs(sigma);
+      if (d == nullptr) continue;
+      // sigma = E (tau / EA + (x - e) (M1 - e tau) / EI_edge), e = b x_n (beam::axial_strain)
+      const section::SectionProperties dp = dt->at(s / model.length());
+      const double dtau = dst.yF(6 * node + beam::kTau);
+      const double dm1 = dst.yF(6 * node + beam::kM1);
+      const double dx = te ? dp.x_te : 0.0;
+      const double e = p.semichord() * p.x_n;
+      const double de = 0.5 * (dp.chord * p.x_n + p.chord * dp.x_n);
+      const double k1 = (m1 - e * tau) / p.EI_edge;
+      const double dk1 = (dm1 - de * tau - e * dtau) / p.EI_edge - k1 * dp.EI_edge / p.EI_edge;
+      const double eps = tau / p.EA + (xx - e) * k1;
+      const double deps =
+          dtau / p.EA - tau * dp.EA / (p.EA * p.EA) + (dx - de) * k1 + (xx - e) * dk1;
+      const double dsigma = dp.youngs_modulus * eps + p.youngs_modulus * deps;
+      dsmax = sigma < 0.0 ? -dsigma : dsigma;
     }
   }
+  if (dstress != nullptr) *dstress = dsmax;
   return smax;
+}
+
+/// True if the tables have their stations at the same positions.
+bool same_stations(const section::SectionTable& a, const section::SectionTable& b) {
+  if (a.stations().size() != b.stations().size()) return false;
+  for (std::size_t i = 0; i < a.stations().size(); ++i) {
+    if (a.stations()[i].s_over_l != b.stations()[i].s_over_l) return false;
+  }
+  return true;
 }
 
 /// d omega / dx_i [rad/s per unit] of the solve's modes at rotor speed omega, one vector per mode,
@@ -268,21 +305,39 @@ Evaluation Problem::evaluate(const std::vector<double>& x, int combination, bool
     beam::MixedSystem sys;
     if (gradient) {
       sys = beam::full_system(model);
+      const double om_top = core::rpm_to_rad_s(top);
       for (std::size_t i = 0; i < nv; ++i) {
         const double h = kGradientStep * (variables[i].upper - variables[i].lower);
         std::vector<double> xp = x, xm = x;
         xp[i] += h;
         xm[i] -= h;
+        const double w = 0.5 / h;
+        const std::string what = "gradient of " + variables[i].key;
+        if (variables[i].key.rfind("section.", 0) == 0) {
+          // a section variable: only the section constants rebuilt, the model's derivative exact
+          // (beam/model_derivative.hpp); the path, so the swept area, does not move. A variable
+          // that moves a station (stations[i].z_m) takes the rebuilt models below.
+          const section::SectionTable tp =
+              section::build_sections(design(xp, combination).sections, *path);
+          const section::SectionTable tm =
+              section::build_sections(design(xm, combination).sections, *path);
+          if (same_stations(tp, model.sections) && same_stations(tm, model.sections)) {
+            const section::SectionTable dt =
+                beam::difference_of_sections({w, -w}, {&tp, &tm}, what);
+            const beam::ModelDerivative dd = beam::section_derivative(model, dt);
+            dsys.push_back(beam::derivative_system(model, dd));
+            dmass[i] = c.blades * dd.blade_mass;
+            (void)root_stress(model, om_top, c.modal.terms, &dd, &dt, &dstress[i]);
+            continue;
+          }
+        }
         const Built bp = build(design(xp, combination));
         const Built bm = build(design(xm, combination));
         const beam::MixedSystem sp = beam::full_system(bp.model);
         const beam::MixedSystem sm = beam::full_system(bm.model);
-        const double w = 0.5 / h;
-        dsys.push_back(modal::difference_of_systems({w, -w}, {&sp, &sm}, sys,
-                                                    "gradient of " + variables[i].key));
+        dsys.push_back(modal::difference_of_systems({w, -w}, {&sp, &sm}, sys, what));
         dmass[i] = c.blades * (bp.model.blade_mass - bm.model.blade_mass) * w;
         darea[i] = (bp.path->swept_area() - bm.path->swept_area()) * w;
-        const double om_top = core::rpm_to_rad_s(top);
         dstress[i] = (root_stress(bp.model, om_top, c.modal.terms) -
                       root_stress(bm.model, om_top, c.modal.terms)) *
                      w;

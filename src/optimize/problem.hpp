@@ -31,11 +31,18 @@
 /// Gradients (issue 12 item 2; evaluate(x, combination, true)): the margins, the first
 /// frequencies and the objective are chained through the exact eigenvalue derivatives
 /// (modal/sensitivity.hpp) of the modes at each band speed and at the overspeed's lowest point,
-/// with dQ/dx_i the central difference of the ASSEMBLED systems of the two designs x +- h_i e_i
-/// (h_i = kGradientStep (upper - lower); sections, mesh, mass and prestress rebuilt; no eigen
-/// solve there). The mass, the swept area and the root stress are central differences of the
-/// same rebuilt models (the mass is linear in the walls, quadratic at most in the chord, so its
-/// difference is exact to round-off there). Each tracked mode of the Campbell sweep is matched
+/// with dQ/dx_i
+/// - for a section variable (section.*: walls, chord, thickness ratio, spar, stations[i].*) the
+///   exact derivative of the model for the central difference of the section constants alone
+///   (section::build_sections at x +- h_i e_i, h_i = kGradientStep (upper - lower); no model
+///   built, no static solve; beam/model_derivative.hpp: the matrices in forward mode, the
+///   prestress by the static solve differentiated directly); the mass its exact derivative, the
+///   root stress the static solution's derivative through the stress recovery (differentiated
+///   by hand at the largest point), the swept area unchanged;
+/// - for any other variable (geometry, rotor speed, a station's height) the central difference
+///   of the ASSEMBLED systems of the two designs x +- h_i e_i (sections, mesh, mass and prestress
+///   rebuilt; no eigen solve there), the mass, the swept area and the root stress central
+///   differences of the same rebuilt models. Each tracked mode of the Campbell sweep is matched
 /// to the solve's mode nearest in frequency at each speed.
 /// Smoothness: the search gets one constraint per (mode, harmonic) pair (margin_g), not the min
 /// over them. A pair's clearance max(r_min, -r_max) is differentiated at the band speed where
