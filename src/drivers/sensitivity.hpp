@@ -17,7 +17,7 @@
 ///   solve): method analytic_of_central_difference_of_sections. Its error: the constants'
 ///   truncation (h/p)^2 = 1e-8 relative, none for constants linear or quadratic in the key (a
 ///   modulus, a direct stiffness or mass), round-off 1e-16 / 1e-4 = 1e-12;
-/// - semi-analytic for every other key (geometry, mesh-free structure values, a whole rotor's
+/// - semi-analytic for every other key (geometry, structure values, a whole rotor's
 ///   keys, section keys of a rotor): the central difference of the ASSEMBLED matrices of two
 ///   models rebuilt from the config with the value at p +- h (sections, geometry, mesh, mass and
 ///   the re-solved static prestress KDD1 all rebuilt), h = kRelativeStep |p|; for p = 0 (the edge
@@ -54,10 +54,11 @@ inline constexpr double kAbsoluteStep = 1e-6;
 struct KeySensitivity {
   std::string key;
   double value = 0.0;  ///< the config's value [the key's unit]
-  double step = 0.0;   ///< h of the matrices' difference (0: analytic) [the key's unit]
-  std::string
-      method;  ///< analytic, analytic_of_central_difference_of_sections (_forward_ for a
-               ///< value of 0), central_difference_of_matrices, forward_difference_of_matrices
+  double step = 0.0;   ///< h of the matrices' or the section constants' difference (0: analytic)
+                       ///< [the key's unit]
+  /// analytic, analytic_of_central_difference_of_sections (analytic_of_forward_... for a value
+  /// of 0), central_difference_of_matrices, forward_difference_of_matrices
+  std::string method;
   std::vector<double> dfreq_hz;  ///< d f / d value per mode [Hz per the key's unit]
   std::vector<double> ddamping;  ///< d zeta / d value per mode [- per the key's unit]
   std::vector<bool> degenerate;  ///< the mode is in a cluster (the cluster mean's derivative)

@@ -142,3 +142,23 @@ TEST(ModelDerivative, ClosedFormTensionOfAUniformTroposkien) {
   for (const Named& f : kFields)
     check_field(path, stations, o, 0, f);
 }
+
+TEST(ModelDerivative, ThesisInertiaAndNoMassOffset) {
+  // The options' other inertia terms: M(4,4) = (1 - lambda^2) b^2 r_a^2 and K_D(4,4) = -b^2 x_a^2
+  // as the thesis prints them, and the mass offset switched off (x_alpha = 0 at every point, so
+  // its derivative is 0 as well).
+  beam::BeamOptions o;
+  o.elements = 24;
+  o.thesis_inertia44 = true;
+  const auto path = geometry::make_sandia_path({8.365, 5.64, 6.21});
+  section::SectionProperties b = test::shell_17m();
+  b.mass *= 1.2;
+  b.lambda *= 0.9;
+  const std::vector<section::SectionTable::Station> stations = {
+      {0.0, test::shell_17m()}, {0.5, b}, {1.0, test::shell_17m()}};
+  for (bool offset : {true, false}) {
+    o.mass_offset = offset;
+    for (const Named& f : kFields)
+      check_field(path, stations, o, 1, f);
+  }
+}

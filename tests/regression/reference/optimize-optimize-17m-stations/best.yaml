@@ -13,12 +13,12 @@ section:
   stations:
     - s_over_length: 0.0
       type: naca_shell
-      chord_m: 0.79895005563454746
+      chord_m: 0.79895005652486151
       thickness_ratio: 0.18
-      wall_thickness_m: 0.002
+      wall_thickness_m: 0.0020000000000000183
       spar:
         end_x_over_c: 0.3
-        wall_thickness_m: 0.002
+        wall_thickness_m: 0.0020000000000000144
       material: aluminium-6063-t6
     - s_over_length: 0.3333333333333333
       type: naca_shell
@@ -27,25 +27,25 @@ section:
       wall_thickness_m: 0.002
       spar:
         end_x_over_c: 0.3
-        wall_thickness_m: 0.002
+        wall_thickness_m: 0.0020000000000000048
       material: aluminium-6063-t6
     - s_over_length: 0.6666666666666666
       type: naca_shell
-      chord_m: 0.34999999999999998
+      chord_m: 0.35000000000001147
       thickness_ratio: 0.18
-      wall_thickness_m: 0.0020000000000000039
-      spar:
-        end_x_over_c: 0.3
-        wall_thickness_m: 0.0020000000000000057
-      material: aluminium-6063-t6
-    - s_over_length: 1.0
-      type: naca_shell
-      chord_m: 0.89424155250859005
-      thickness_ratio: 0.18
-      wall_thickness_m: 0.0020000000000000026
+      wall_thickness_m: 0.002
       spar:
         end_x_over_c: 0.3
         wall_thickness_m: 0.002
+      material: aluminium-6063-t6
+    - s_over_length: 1.0
+      type: naca_shell
+      chord_m: 0.8942415515211336
+      thickness_ratio: 0.18
+      wall_thickness_m: 0.002
+      spar:
+        end_x_over_c: 0.3
+        wall_thickness_m: 0.0020000000000000261
       material: aluminium-6063-t6
 structure:
   mesh_elements: 64
