@@ -5,6 +5,7 @@
 #include <memory>
 #include <set>
 
+#include "beam/model_derivative.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"
 #include "drivers/setup.hpp"
@@ -18,6 +19,7 @@ namespace vawt::drivers {
 
 namespace {
 const char* const kRotorSpeedKey = "rotor.rotor_speed_rpm";
+const char* const kSectionPrefix = "section.";
 }  // namespace
 
 void check_sensitivity_keys(const io::Case& c, const std::vector<std::string>& keys) {
@@ -56,6 +58,74 @@ beam::MixedSystem system_of(const io::Case& c, const beam::BeamModel& m) {
 
 }  // namespace
 
+SystemDerivative system_derivative(const io::Case& c, const io::Overrides& o, const ModalStudy& s,
+                                   const std::string& key, const std::vector<io::KeyValue>& set,
+                                   bool difference_of_matrices) {
+  const bool rotor = s.rotor != nullptr;
+  const std::string what = "--sensitivity " + key;
+  auto values_with = [&](double value) {
+    std::vector<io::KeyValue> values;
+    for (const io::KeyValue& kv : set)
+      if (kv.key != key) values.push_back(kv);
+    values.push_back({key, value});
+    return values;
+  };
+  auto rebuilt = [&](double value) {
+    io::Case cp = io::load_case_with(c.config_path, values_with(value));
+    io::validate_structure(cp);
+    io::apply_overrides(cp, o);
+    return system_of(cp, blade_model(cp));
+  };
+  // a section key on a blade: only the section constants are rebuilt (section::build_sections)
+  auto sections_at = [&](double value) {
+    io::Case cp = io::load_case_with(c.config_path, values_with(value));
+    io::validate_structure(cp);
+    return cp.sections;
+  };
+  SystemDerivative out;
+  out.value = io::config_number(c.config_path, key, set);
+  if (key == kRotorSpeedKey) {
+    out.method = "analytic";
+    return out;
+  }
+  const bool relative = out.value != 0.0;  // 0 may be the edge of the key's range: one-sided
+  out.step = relative ? kRelativeStep * std::abs(out.value) : kAbsoluteStep;
+  const double h = out.step;
+  if (!difference_of_matrices && !rotor && key.rfind(kSectionPrefix, 0) == 0) {
+    // exact matrices and prestress (beam/model_derivative.hpp) of the difference of the section
+    // constants alone
+    section::SectionTable dt;
+    if (relative) {
+      out.method = "analytic_of_central_difference_of_sections";
+      const section::SectionTable plus = sections_at(out.value + h);
+      const section::SectionTable minus = sections_at(out.value - h);
+      dt = beam::difference_of_sections({0.5 / h, -0.5 / h}, {&plus, &minus}, what);
+    } else {
+      out.method = "analytic_of_forward_difference_of_sections";
+      const section::SectionTable at1 = sections_at(h);
+      const section::SectionTable at2 = sections_at(2.0 * h);
+      dt = beam::difference_of_sections({-1.5 / h, 2.0 / h, -0.5 / h},
+                                        {&s.model.sections, &at1, &at2}, what);
+    }
+    out.system = beam::derivative_system(s.model, beam::section_derivative(s.model, dt));
+    return out;
+  }
+  const beam::MixedSystem base = rotor ? s.rotor->system : beam::full_system(s.model);
+  if (relative) {
+    out.method = "central_difference_of_matrices";
+    const beam::MixedSystem plus = rebuilt(out.value + h);
+    const beam::MixedSystem minus = rebuilt(out.value - h);
+    out.system = modal::difference_of_systems({0.5 / h, -0.5 / h}, {&plus, &minus}, base, what);
+  } else {
+    out.method = "forward_difference_of_matrices";
+    const beam::MixedSystem at1 = rebuilt(h);
+    const beam::MixedSystem at2 = rebuilt(2.0 * h);
+    out.system = modal::difference_of_systems({-1.5 / h, 2.0 / h, -0.5 / h}, {&base, &at1, &at2},
+                                              base, what);
+  }
+  return out;
+}
+
 SensitivityStudy run_sensitivities(const io::Case& c, const io::Overrides& o, const ModalStudy& s,
                                    const std::vector<std::string>& keys,
                                    const std::vector<io::KeyValue>& set,
@@ -64,43 +134,18 @@ SensitivityStudy run_sensitivities(const io::Case& c, const io::Overrides& o, co
   const modal::ModalSettings& ms = c.modal.modal;
   const bool rotor = s.rotor != nullptr;
   const beam::MixedSystem base = rotor ? s.rotor->system : beam::full_system(s.model);
-  auto rebuilt = [&](const std::string& key, double value) {
-    std::vector<io::KeyValue> values;
-    for (const io::KeyValue& kv : set)
-      if (kv.key != key) values.push_back(kv);
-    values.push_back({key, value});
-    io::Case cp = io::load_case_with(c.config_path, values);
-    io::validate_structure(cp);
-    io::apply_overrides(cp, o);
-    return system_of(cp, blade_model(cp));
-  };
 
   // the derivatives of the speed-independent matrices, once per key
   std::vector<KeySensitivity> proto;
   std::vector<beam::MixedSystem> dsys;
   for (const std::string& key : keys) {
+    SystemDerivative sd = system_derivative(c, o, s, key, set);
     KeySensitivity k;
     k.key = key;
-    k.value = io::config_number(c.config_path, key, set);
-    if (key == kRotorSpeedKey) {
-      k.method = "analytic";
-      dsys.emplace_back();
-    } else if (k.value != 0.0) {
-      k.method = "central_difference_of_matrices";
-      k.step = kRelativeStep * std::abs(k.value);
-      const beam::MixedSystem plus = rebuilt(key, k.value + k.step);
-      const beam::MixedSystem minus = rebuilt(key, k.value - k.step);
-      dsys.push_back(modal::difference_of_systems({0.5 / k.step, -0.5 / k.step}, {&plus, &minus},
-                                                  base, "--sensitivity " + key));
-    } else {  // 0 may be the edge of the key's range (a mass, an offset): one-sided
-      k.method = "forward_difference_of_matrices";
-      k.step = kAbsoluteStep;
-      const beam::MixedSystem at1 = rebuilt(key, k.step);
-      const beam::MixedSystem at2 = rebuilt(key, 2.0 * k.step);
-      const double w = 0.5 / k.step;
-      dsys.push_back(modal::difference_of_systems({-3.0 * w, 4.0 * w, -w}, {&base, &at1, &at2},
-                                                  base, "--sensitivity " + key));
-    }
+    k.value = sd.value;
+    k.step = sd.step;
+    k.method = sd.method;
+    dsys.push_back(std::move(sd.system));
     proto.push_back(std::move(k));
   }
 
