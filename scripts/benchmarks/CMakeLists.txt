@@ -9,3 +9,7 @@ target_compile_definitions(bench_wake PRIVATE VAWT_SOURCE_DIR="${PROJECT_SOURCE_
 
 add_executable(bench_gradient bench_gradient.cpp)
 target_link_libraries(bench_gradient PRIVATE vawt::drivers vawt::warnings)
+
+add_executable(bench_tree bench_tree.cpp)
+target_link_libraries(bench_tree PRIVATE vawt::drivers vawt::warnings)
+target_compile_definitions(bench_tree PRIVATE VAWT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

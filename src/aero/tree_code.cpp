@@ -23,6 +23,9 @@ double seconds_since(clock_type::time_point t0) {
   return std::chrono::duration<double>(clock_type::now() - t0).count();
 }
 
+/// Target cells per target cell one level up (local expansions) [-].
+constexpr std::size_t kFanout = 4;
+
 /// Cells are not split below this depth (coincident centres would recurse forever).
 constexpr int kMaxDepth = 40;
 
@@ -115,30 +118,161 @@ inline __attribute__((always_inline)) void far_at(double px, double py, double p
   uz += sz;
 }
 
+/// A Taylor polynomial of degree 2 in the offset r from an expansion centre (a local expansion of
+/// one velocity component): f(Y + r) = v + g.r + h_xx rx^2 + h_xy rx ry + h_xz rx rz + h_yy ry^2
+/// + h_yz ry rz + h_zz rz^2 (h: the polynomial's coefficients, upper triangle xx xy xz yy yz zz).
+/// Arithmetic truncated at degree 2, so evaluating the expansion formula on Jets gives the exact
+/// second-order Taylor polynomial of the cell's field about Y.
+struct Jet {
+  double v = 0.0;
+  double g[3] = {0.0, 0.0, 0.0};
+  double h[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+};
+inline Jet operator+(const Jet& a, const Jet& b) {
+  Jet c;
+  c.v = a.v + b.v;
+  for (int i = 0; i < 3; ++i)
+    c.g[i] = a.g[i] + b.g[i];
+  for (int i = 0; i < 6; ++i)
+    c.h[i] = a.h[i] + b.h[i];
+  return c;
+}
+inline Jet operator*(double s, const Jet& a) {
+  Jet c;
+  c.v = s * a.v;
+  for (int i = 0; i < 3; ++i)
+    c.g[i] = s * a.g[i];
+  for (int i = 0; i < 6; ++i)
+    c.h[i] = s * a.h[i];
+  return c;
+}
+inline Jet operator*(const Jet& a, double s) {
+  return s * a;
+}
+inline Jet operator-(const Jet& a, const Jet& b) {
+  return a + (-1.0) * b;
+}
+/// The pairs (i, j) of the upper triangle, in the order of Jet::h.
+constexpr int kPairI[6] = {0, 0, 0, 1, 1, 2}, kPairJ[6] = {0, 1, 2, 1, 2, 2};
+inline Jet operator*(const Jet& a, const Jet& b) {
+  Jet c;
+  c.v = a.v * b.v;
+  for (int i = 0; i < 3; ++i)
+    c.g[i] = a.v * b.g[i] + a.g[i] * b.v;
+  for (int q = 0; q < 6; ++q) {
+    const int i = kPairI[q], j = kPairJ[q];
+    c.h[q] = a.v * b.h[q] + a.h[q] * b.v + a.g[i] * b.g[j] + (i == j ? 0.0 : a.g[j] * b.g[i]);
+  }
+  return c;
+}
+/// f(a) for f with f(a.v) = f0, f'(a.v) = f1, f''(a.v) = f2 (the chain rule to second order).
+inline Jet compose(const Jet& a, double f0, double f1, double f2) {
+  Jet c;
+  c.v = f0;
+  for (int i = 0; i < 3; ++i)
+    c.g[i] = f1 * a.g[i];
+  for (int q = 0; q < 6; ++q) {
+    const int i = kPairI[q], j = kPairJ[q];
+    c.h[q] = f1 * a.h[q] + f2 * a.g[i] * a.g[j] * (i == j ? 0.5 : 1.0);
+  }
+  return c;
+}
+/// 1 / r^2 and 1 / r^3 from r^2.
+inline void inverse_powers(double r2, double& inv_r2, double& inv_r3) {
+  inv_r2 = 1.0 / r2;
+  inv_r3 = std::sqrt(inv_r2) * inv_r2;
+}
+inline void inverse_powers(const Jet& r2, Jet& inv_r2, Jet& inv_r3) {
+  const double x = r2.v, ir = 1.0 / std::sqrt(x), ir2 = ir * ir;
+  const Jet inv_r = compose(r2, ir, -0.5 * ir * ir2, 0.75 * ir * ir2 * ir2);  // x^(-1/2)
+  inv_r2 = inv_r * inv_r;
+  inv_r3 = inv_r2 * inv_r;
+}
+inline double evaluate(const Jet& a, double rx, double ry, double rz) {
+  return a.v + a.g[0] * rx + a.g[1] * ry + a.g[2] * rz +
+         rx * (a.h[0] * rx + a.h[1] * ry + a.h[2] * rz) + ry * (a.h[3] * ry + a.h[4] * rz) +
+         a.h[5] * rz * rz;
+}
+
+/// The same polynomial about the centre moved by d: f(Y + d + r) as a polynomial in r (exact).
+inline Jet shift(const Jet& a, double dx, double dy, double dz) {
+  Jet c = a;
+  c.v = evaluate(a, dx, dy, dz);
+  c.g[0] += 2.0 * a.h[0] * dx + a.h[1] * dy + a.h[2] * dz;
+  c.g[1] += a.h[1] * dx + 2.0 * a.h[3] * dy + a.h[4] * dz;
+  c.g[2] += a.h[2] * dx + a.h[4] * dy + 2.0 * a.h[5] * dz;
+  return c;
+}
+
+/// The velocity (vx, vy, vz) at R = P - X of one cell's expansion of order P (the header's file
+/// comment; m: the cell's kMoments moments), for any number type T (double or Jet): the formula of
+/// far_at, written once more over T for the local expansions (far_at keeps its own SIMD loop).
+template <int P, class T>
+void expansion(const T& Rx, const T& Ry, const T& Rz, const double* m, T& vx, T& vy, T& vz) {
+  T inv_r2, inv_r3;
+  inverse_powers(Rx * Rx + Ry * Ry + Rz * Rz, inv_r2, inv_r3);
+  vx = (m[1] * Rz - m[2] * Ry) * inv_r3;
+  vy = (m[2] * Rx - m[0] * Rz) * inv_r3;
+  vz = (m[0] * Ry - m[1] * Rx) * inv_r3;
+  if constexpr (P >= 1) {
+    const double* a = m + 3;
+    const double* b = m + 6;
+    const T bx = b[0] * Rx + b[1] * Ry + b[2] * Rz;
+    const T by = b[3] * Rx + b[4] * Ry + b[5] * Rz;
+    const T bz = b[6] * Rx + b[7] * Ry + b[8] * Rz;
+    const T f3 = 3.0 * (inv_r3 * inv_r2);
+    vx = vx + f3 * (by * Rz - bz * Ry) - a[0] * inv_r3;
+    vy = vy + f3 * (bz * Rx - bx * Rz) - a[1] * inv_r3;
+    vz = vz + f3 * (bx * Ry - by * Rx) - a[2] * inv_r3;
+  }
+  if constexpr (P >= 2) {
+    const T inv_r5 = inv_r3 * inv_r2;
+    const T inv_r7 = inv_r5 * inv_r2;
+    T W[3][3];
+    for (std::size_t q = 0; q < 3; ++q) {
+      const double* S = m + 15 + 6 * q;  // xx xy xz yy yz zz
+      const T wx = S[0] * Rx + S[1] * Ry + S[2] * Rz;
+      const T wy = S[1] * Rx + S[3] * Ry + S[4] * Rz;
+      const T wz = S[2] * Rx + S[4] * Ry + S[5] * Rz;
+      const T rsr = Rx * wx + Ry * wy + Rz * wz;
+      const T c = 15.0 * (rsr * inv_r7) - (3.0 * (S[0] + S[3] + S[5])) * inv_r5;
+      W[q][0] = c * Rx - 6.0 * (wx * inv_r5);
+      W[q][1] = c * Ry - 6.0 * (wy * inv_r5);
+      W[q][2] = c * Rz - 6.0 * (wz * inv_r5);
+    }
+    vx = vx + 0.5 * (W[1][2] - W[2][1]);
+    vy = vy + 0.5 * (W[2][0] - W[0][2]);
+    vz = vz + 0.5 * (W[0][1] - W[1][0]);
+  }
+}
+
 /// A group's near segments gathered into one contiguous range (as FilamentSet's arrays), and its
 /// far cells (kFarFields arrays of cap values): each target then runs one long SIMD loop over each.
 struct GroupBuffers {
   std::vector<double> near[8];  ///< ax, ay, az, dx, dy, dz, g, rcl
-  std::size_t m = 0;            ///< near segments
   std::vector<double> far;
   std::size_t cap = 0, nf = 0;  ///< far cells: capacity per field, count
 };
 
-/// The targets idx[0..nt) of one group: the m segments of `near` (ax, ay, az, dx, dy, dz, g, rcl)
-/// directly, then the nf cells of the far buffer f (field k at f + k cap) by their expansions,
-/// added to u. Compiled for AVX-512 and AVX2 besides the baseline (as the direct sum).
+/// The targets idx[0..nt) of one group: the segments [runs[2r], runs[2r + 1]) of `near` (ax, ay,
+/// az, dx, dy, dz, g, rcl in tree order), r < nr, directly, then the nf cells of the far buffer f
+/// (field k at f + k cap) by their expansions, added to u. Compiled for AVX-512 and AVX2 besides
+/// the baseline (as the direct sum).
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
-void eval_group(const double* const* near, std::size_t m, const double* f, std::size_t cap,
-                std::size_t nf, int order, const std::size_t* idx, std::size_t nt, const double* x,
-                const double* y, const double* z, double* u) {
+void eval_group(const double* const* near, const std::size_t* runs, std::size_t nr,
+                const double* f, std::size_t cap, std::size_t nf, int order, const std::size_t* idx,
+                std::size_t nt, const double* x, const double* y, const double* z, double* u) {
   for (std::size_t t = 0; t < nt; ++t) {
     const std::size_t i = idx[t];
     const double px = x[i], py = y[i], pz = z[i];
     double ux = 0.0, uy = 0.0, uz = 0.0;
-    detail::sum_at(px, py, pz, m, near[0], near[1], near[2], near[3], near[4], near[5], near[6],
-                   near[7], ux, uy, uz);
+    for (std::size_t r = 0; r < nr; ++r) {
+      const std::size_t b = runs[2 * r], m = runs[2 * r + 1] - b;
+      detail::sum_at(px, py, pz, m, near[0] + b, near[1] + b, near[2] + b, near[3] + b, near[4] + b,
+                     near[5] + b, near[6] + b, near[7] + b, ux, uy, uz);
+    }
     if (nf > 0) {
       if (order == 0) {
         far_at<0>(px, py, pz, f, cap, nf, ux, uy, uz);
@@ -366,14 +500,17 @@ void TreeSum::build(const FilamentSet& filaments) {
   stats_.build_seconds += seconds_since(t0);
 }
 
-void TreeSum::make_lists(const double lo[3], const double hi[3], Lists& l) const {
+void TreeSum::make_lists(const double lo[3], const double hi[3],
+                         const std::vector<std::size_t>& start, Lists& l) const {
   l.far.clear();
   l.near.clear();
-  std::size_t stack[8 * kMaxDepth + 8];
-  std::size_t top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const std::size_t k = stack[--top];
+  std::vector<std::size_t>& stack = l.stack;
+  stack.clear();
+  for (std::size_t q = start.size(); q-- > 0;)
+    stack.push_back(start[q]);
+  while (!stack.empty()) {
+    const std::size_t k = stack.back();
+    stack.pop_back();
     const Node& nd = nodes_[k];
     const double ex = std::max({lo[0] - nd.cx, 0.0, nd.cx - hi[0]});
     const double ey = std::max({lo[1] - nd.cy, 0.0, nd.cy - hi[1]});
@@ -386,7 +523,40 @@ void TreeSum::make_lists(const double lo[3], const double hi[3], Lists& l) const
     } else {
       // pushed in reverse so that the children are visited in their stored order
       for (std::size_t q = nd.children; q-- > 0;)
-        stack[top++] = nd.child + q;
+        stack.push_back(nd.child + q);
+    }
+  }
+}
+
+void TreeSum::make_local_lists(const double Y[3], double r_t, const double lo[3],
+                               const double hi[3], const std::vector<std::size_t>& start,
+                               Lists& l) const {
+  l.far.clear();
+  l.near.clear();
+  std::vector<std::size_t>& stack = l.stack;
+  stack.clear();
+  for (std::size_t q = start.size(); q-- > 0;)
+    stack.push_back(start[q]);
+  while (!stack.empty()) {
+    const std::size_t k = stack.back();
+    stack.pop_back();
+    const Node& nd = nodes_[k];
+    const double dc = std::sqrt((Y[0] - nd.cx) * (Y[0] - nd.cx) + (Y[1] - nd.cy) * (Y[1] - nd.cy) +
+                                (Y[2] - nd.cz) * (Y[2] - nd.cz));
+    const double ex = std::max({lo[0] - nd.cx, 0.0, nd.cx - hi[0]});
+    const double ey = std::max({lo[1] - nd.cy, 0.0, nd.cy - hi[1]});
+    const double ez = std::max({lo[2] - nd.cz, 0.0, nd.cz - hi[2]});
+    const double dist = std::sqrt(ex * ex + ey * ey + ez * ez);
+    const double rr = nd.radius + opt_.core_factor * nd.rc_max;
+    if (rr + r_t < opt_.theta * dc) {
+      l.far.push_back(k);  // into the local expansion
+    } else if (nd.children == 0 || rr < opt_.theta * dist || rr <= r_t) {
+      // a leaf, accepted by every group, or smaller than the target cell: the groups take it
+      // from here (a larger cell is split here, so that its children may enter the expansion)
+      l.near.push_back(k);
+    } else {
+      for (std::size_t q = nd.children; q-- > 0;)
+        stack.push_back(nd.child + q);
     }
   }
 }
@@ -400,7 +570,8 @@ double TreeSum::add_velocities(const double* x, const double* y, const double* z
     std::iota(all.begin(), all.end(), std::size_t{0});
     const double* near[8] = {ax_.data(), ay_.data(), az_.data(), dx_.data(),
                              dy_.data(), dz_.data(), g_.data(),  rcl_.data()};
-    eval_group(near, n_, nullptr, 0, 0, opt_.order, all.data(), n, x, y, z, u.data());
+    const std::size_t run[2] = {0, n_};
+    eval_group(near, run, 1, nullptr, 0, 0, opt_.order, all.data(), n, x, y, z, u.data());
     const double pairs = static_cast<double>(n) * static_cast<double>(n_);
     stats_.pairs += pairs;
     stats_.sum_seconds += seconds_since(t0);
@@ -408,70 +579,176 @@ double TreeSum::add_velocities(const double* x, const double* y, const double* z
   }
   const std::vector<std::size_t> order = morton_order(x, y, z, n);
   const std::size_t G = opt_.group_size;
-  const long groups = static_cast<long>((n + G - 1) / G);
+  // Target cells: runs of consecutive targets in Morton order, a group (G targets) at the finest
+  // level, kFanout groups (then kFanout cells) at each level above, up to local_size targets (the
+  // top cells, one per OpenMP task; a top cell of one group when local_size is 0: no local
+  // expansions).
+  const std::size_t Gn = opt_.near_group > 0 ? std::min(opt_.near_group, G) : G;
+  std::size_t C = G;
+  int levels = 0;
+  while (opt_.local_size > 0 && C * kFanout <= opt_.local_size) {
+    C *= kFanout;
+    ++levels;
+  }
+  const long chunks = static_cast<long>((n + C - 1) / C);
   double* out = u.data();
   double pairs = 0.0, expansions = 0.0;
   static_assert(kFarFields == 3 + kMoments, "the far buffer holds the centre and the moments");
-  const std::vector<double>* src[8] = {&ax_, &ay_, &az_, &dx_, &dy_, &dz_, &g_, &rcl_};
+  const double* src[8] = {ax_.data(), ay_.data(), az_.data(), dx_.data(),
+                          dy_.data(), dz_.data(), g_.data(),  rcl_.data()};
+  auto box_of = [&](std::size_t i0, std::size_t i1, double lo[3], double hi[3]) {
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = 1e300;
+      hi[a] = -1e300;
+    }
+    for (std::size_t t = i0; t < i1; ++t) {
+      const std::size_t i = order[t];
+      const double p[3] = {x[i], y[i], z[i]};
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], p[a]);
+        hi[a] = std::max(hi[a], p[a]);
+      }
+    }
+  };
 #ifdef VAWT_HAVE_OPENMP
   const int nt = threads > 0 ? threads : omp_get_max_threads();
 #pragma omp parallel num_threads(nt) reduction(+ : pairs, expansions)
 #endif
   {
-    Lists l;
+    Lists l, l2;
+    std::vector<Lists> cl(static_cast<std::size_t>(levels) + 1);
     GroupBuffers buf;
+    const double* gathered[8];
+    // A group: its lists from the cells `start`, near and far summed per target, then the local
+    // expansion L about Y (when `local`) evaluated at its targets.
+    // the cells `cells` into the far buffer from position at on (field k at f + k cap)
+    auto fill_far = [&](const std::vector<std::size_t>& cells, std::size_t at) {
+      double* f = buf.far.data();
+      for (std::size_t c = 0; c < cells.size(); ++c) {
+        const Node& nd = nodes_[cells[c]];
+        f[kCx * buf.cap + at + c] = nd.cx;
+        f[kCy * buf.cap + at + c] = nd.cy;
+        f[kCz * buf.cap + at + c] = nd.cz;
+        const double* mo = moments_.data() + cells[c] * kMoments;
+        for (std::size_t q = 0; q < kMoments; ++q)
+          f[(kM0 + q) * buf.cap + at + c] = mo[q];
+      }
+    };
+    // A group: its lists from the cells `start`; its far cells summed per target by their
+    // expansions; its near leaves split once more for each near group (Gn targets): the leaves a
+    // near group accepts join its far cells, the rest is summed directly; then the local
+    // expansion L about Y (when given) evaluated at its targets.
+    auto group = [&](std::size_t i0, std::size_t i1, const std::vector<std::size_t>& start,
+                     const Jet* L, const double* Y) {
+      double lo[3], hi[3];
+      box_of(i0, i1, lo, hi);
+      make_lists(lo, hi, start, l);
+      const std::size_t nf = l.far.size();
+      const std::size_t cap = nf + l.near.size();
+      if (buf.cap < cap) {
+        buf.cap = cap;
+        buf.far.resize(kFarFields * cap);
+      }
+      fill_far(l.far, 0);
+      for (std::size_t j0 = i0; j0 < i1; j0 += Gn) {
+        const std::size_t j1 = std::min(i1, j0 + Gn);
+        const Lists* sub = &l;
+        if (Gn < G) {
+          box_of(j0, j1, lo, hi);
+          make_lists(lo, hi, l.near, l2);
+          fill_far(l2.far, nf);
+          sub = &l2;
+        }
+        const std::size_t ne = sub == &l ? 0 : l2.far.size();
+        // the near leaves' segments, gathered in tree order into one contiguous range
+        std::size_t m = 0;
+        for (std::size_t k : sub->near)
+          m += nodes_[k].end - nodes_[k].begin;
+        for (int q = 0; q < 8; ++q) {
+          std::vector<double>& dst = buf.near[q];
+          if (dst.size() < m) dst.resize(m);
+          std::size_t at = 0;
+          for (std::size_t k : sub->near) {
+            std::copy(src[q] + nodes_[k].begin, src[q] + nodes_[k].end, dst.data() + at);
+            at += nodes_[k].end - nodes_[k].begin;
+          }
+          gathered[q] = dst.data();
+        }
+        const std::size_t run[2] = {0, m};
+        eval_group(gathered, run, 1, buf.far.data(), buf.cap, nf + ne, opt_.order,
+                   order.data() + j0, j1 - j0, x, y, z, out);
+        pairs += static_cast<double>(m) * static_cast<double>(j1 - j0);
+        expansions += static_cast<double>((nf + ne) * (j1 - j0));
+      }
+      if (L != nullptr) {
+        for (std::size_t t = i0; t < i1; ++t) {
+          const std::size_t i = order[t];
+          const double r[3] = {x[i] - Y[0], y[i] - Y[1], z[i] - Y[2]};
+          for (std::size_t a = 0; a < 3; ++a)
+            out[3 * i + a] += evaluate(L[a], r[0], r[1], r[2]);
+        }
+      }
+    };
+    // A target cell of `size` targets at depth `depth`: its local expansion (the parent's, Lp
+    // about Yp, shifted to its centre Y, plus its own cells'), then its sub-cells or groups.
+    auto cell = [&](auto& self, std::size_t c0, std::size_t c1, std::size_t size, std::size_t depth,
+                    const std::vector<std::size_t>& start, const Jet* Lp,
+                    const double* Yp) -> void {
+      if (size == G) {
+        group(c0, c1, start, Lp, Yp);
+        return;
+      }
+      double lo[3], hi[3], Y[3];
+      box_of(c0, c1, lo, hi);
+      double r_t = 0.0;
+      for (int a = 0; a < 3; ++a)
+        Y[a] = 0.5 * (lo[a] + hi[a]);
+      for (std::size_t t = c0; t < c1; ++t) {
+        const std::size_t i = order[t];
+        r_t =
+            std::max(r_t, std::sqrt((x[i] - Y[0]) * (x[i] - Y[0]) + (y[i] - Y[1]) * (y[i] - Y[1]) +
+                                    (z[i] - Y[2]) * (z[i] - Y[2])));
+      }
+      Lists& cd = cl[depth];
+      make_local_lists(Y, r_t, lo, hi, start, cd);
+      Jet L[3];
+      if (Lp != nullptr) {
+        for (int a = 0; a < 3; ++a)
+          L[a] = shift(Lp[a], Y[0] - Yp[0], Y[1] - Yp[1], Y[2] - Yp[2]);
+      }
+      for (std::size_t k : cd.far) {
+        const Node& nd = nodes_[k];
+        Jet R[3];
+        R[0].v = Y[0] - nd.cx;
+        R[1].v = Y[1] - nd.cy;
+        R[2].v = Y[2] - nd.cz;
+        for (int a = 0; a < 3; ++a)
+          R[a].g[a] = 1.0;
+        Jet v[3];
+        const double* mo = moments_.data() + k * kMoments;
+        if (opt_.order == 0) {
+          expansion<0>(R[0], R[1], R[2], mo, v[0], v[1], v[2]);
+        } else if (opt_.order == 1) {
+          expansion<1>(R[0], R[1], R[2], mo, v[0], v[1], v[2]);
+        } else {
+          expansion<2>(R[0], R[1], R[2], mo, v[0], v[1], v[2]);
+        }
+        for (int a = 0; a < 3; ++a)
+          L[a] = L[a] + v[a];
+      }
+      expansions += static_cast<double>(cd.far.size());
+      const bool has = Lp != nullptr || !cd.far.empty();
+      const std::size_t sub = size / kFanout;
+      for (std::size_t s0 = c0; s0 < c1; s0 += sub)
+        self(self, s0, std::min(c1, s0 + sub), sub, depth + 1, cd.near, has ? L : nullptr, Y);
+    };
+    const std::vector<std::size_t> root(1, 0);
 #ifdef VAWT_HAVE_OPENMP
 #pragma omp for schedule(dynamic, 1)
 #endif
-    for (long gi = 0; gi < groups; ++gi) {
-      const std::size_t i0 = static_cast<std::size_t>(gi) * G;
-      const std::size_t i1 = std::min(n, i0 + G);
-      double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-      for (std::size_t t = i0; t < i1; ++t) {
-        const std::size_t i = order[t];
-        const double p[3] = {x[i], y[i], z[i]};
-        for (int a = 0; a < 3; ++a) {
-          lo[a] = std::min(lo[a], p[a]);
-          hi[a] = std::max(hi[a], p[a]);
-        }
-      }
-      make_lists(lo, hi, l);
-      // the near leaves' segments, gathered in tree order into one contiguous range
-      std::size_t m = 0;
-      for (std::size_t k : l.near)
-        m += nodes_[k].end - nodes_[k].begin;
-      for (int q = 0; q < 8; ++q) {
-        std::vector<double>& dst = buf.near[q];
-        if (dst.size() < m) dst.resize(m);
-        std::size_t at = 0;
-        const double* s = src[q]->data();
-        for (std::size_t k : l.near) {
-          std::copy(s + nodes_[k].begin, s + nodes_[k].end, dst.data() + at);
-          at += nodes_[k].end - nodes_[k].begin;
-        }
-      }
-      // the far cells' centres and moments, one array per field
-      const std::size_t nf = l.far.size();
-      if (buf.cap < nf) {
-        buf.cap = nf;
-        buf.far.resize(kFarFields * nf);
-      }
-      double* f = buf.far.data();
-      for (std::size_t c = 0; c < nf; ++c) {
-        const Node& nd = nodes_[l.far[c]];
-        f[kCx * buf.cap + c] = nd.cx;
-        f[kCy * buf.cap + c] = nd.cy;
-        f[kCz * buf.cap + c] = nd.cz;
-        const double* mo = moments_.data() + l.far[c] * kMoments;
-        for (std::size_t q = 0; q < kMoments; ++q)
-          f[(kM0 + q) * buf.cap + c] = mo[q];
-      }
-      const double* near[8];
-      for (int q = 0; q < 8; ++q)
-        near[q] = buf.near[q].data();
-      eval_group(near, m, f, buf.cap, nf, opt_.order, order.data() + i0, i1 - i0, x, y, z, out);
-      pairs += static_cast<double>(m) * static_cast<double>(i1 - i0);
-      expansions += static_cast<double>(nf * (i1 - i0));
+    for (long ci = 0; ci < chunks; ++ci) {
+      const std::size_t c0 = static_cast<std::size_t>(ci) * C;
+      cell(cell, c0, std::min(n, c0 + C), C, 0, root, nullptr, nullptr);
     }
   }
   (void)threads;
@@ -486,13 +763,15 @@ std::vector<double> TreeSum::error_bound(const double* x, const double* y, const
   std::vector<double> e(n, 0.0);
   if (n == 0 || n_ == 0) return e;
   const double p = opt_.order;
-  // the groups and lists of add_velocities
+  // the groups, near groups and lists of add_velocities (without local expansions)
   const std::vector<std::size_t> order = morton_order(x, y, z, n);
   const std::size_t G = opt_.group_size;
-  Lists l;
-  for (std::size_t i0 = 0; i0 < n; i0 += G) {
-    const std::size_t i1 = std::min(n, i0 + G);
-    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  const std::size_t Gn = opt_.near_group > 0 ? std::min(opt_.near_group, G) : G;
+  auto box_of = [&](std::size_t i0, std::size_t i1, double lo[3], double hi[3]) {
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = 1e300;
+      hi[a] = -1e300;
+    }
     for (std::size_t t = i0; t < i1; ++t) {
       const double q[3] = {x[order[t]], y[order[t]], z[order[t]]};
       for (int a = 0; a < 3; ++a) {
@@ -500,17 +779,34 @@ std::vector<double> TreeSum::error_bound(const double* x, const double* y, const
         hi[a] = std::max(hi[a], q[a]);
       }
     }
-    make_lists(lo, hi, l);
-    for (std::size_t t = i0; t < i1; ++t) {
-      const std::size_t i = order[t];
-      for (std::size_t k : l.far) {
-        const Node& nd = nodes_[k];
-        const double r =
-            std::sqrt((x[i] - nd.cx) * (x[i] - nd.cx) + (y[i] - nd.cy) * (y[i] - nd.cy) +
-                      (z[i] - nd.cz) * (z[i] - nd.cz));
-        const double D = r - nd.radius;
-        e[i] += nd.alpha_abs *
-                ((p + 2.0) * std::pow(nd.radius / r, p + 1.0) / (D * D) + nd.rc_max / (D * D * D));
+  };
+  auto add = [&](std::size_t i, const std::vector<std::size_t>& cells) {
+    for (std::size_t k : cells) {
+      const Node& nd = nodes_[k];
+      const double r = std::sqrt((x[i] - nd.cx) * (x[i] - nd.cx) + (y[i] - nd.cy) * (y[i] - nd.cy) +
+                                 (z[i] - nd.cz) * (z[i] - nd.cz));
+      const double D = r - nd.radius;
+      e[i] += nd.alpha_abs *
+              ((p + 2.0) * std::pow(nd.radius / r, p + 1.0) / (D * D) + nd.rc_max / (D * D * D));
+    }
+  };
+  Lists l, l2;
+  const std::vector<std::size_t> root(1, 0);
+  for (std::size_t i0 = 0; i0 < n; i0 += G) {
+    const std::size_t i1 = std::min(n, i0 + G);
+    double lo[3], hi[3];
+    box_of(i0, i1, lo, hi);
+    make_lists(lo, hi, root, l);
+    for (std::size_t j0 = i0; j0 < i1; j0 += Gn) {
+      const std::size_t j1 = std::min(i1, j0 + Gn);
+      l2.far.clear();
+      if (Gn < G) {
+        box_of(j0, j1, lo, hi);
+        make_lists(lo, hi, l.near, l2);
+      }
+      for (std::size_t t = j0; t < j1; ++t) {
+        add(order[t], l.far);
+        add(order[t], l2.far);
       }
     }
   }

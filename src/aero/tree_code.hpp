@@ -38,10 +38,31 @@
 /// VDART3 wake at theta 0.6 is 2.3e-2 of the largest velocity against 8.6e-4 with it (the test
 /// RealWake), while on the 17-m reference wake it costs 15 % more pair interactions.
 ///
-/// Evaluation: per group, the near leaves' segments are gathered into one contiguous buffer (the
-/// gather shared by the group's targets) and the accepted cells' centres and moments into one
-/// array per field, so that each target runs one long SIMD loop over each (the direct sum's
-/// kernel, aero/biot_savart_kernel.hpp, and a SIMD loop over the cells' expansions).
+/// Evaluation: per group, the near leaves are opened once more for each near group of
+/// `near_group` targets (the next ones in Morton order, with their own box): the leaves a near
+/// group accepts join the group's far cells, the rest are gathered into one contiguous buffer (the
+/// gather shared by the near group's targets); the far cells' centres and moments go into one
+/// array per field (shared by the group), so that each target runs one long SIMD loop over each
+/// (the direct sum's kernel, aero/biot_savart_kernel.hpp, and a SIMD loop over the expansions).
+/// Small near groups shrink the near field (a box of 8 targets is closer to each of them than a
+/// box of 32), large groups share the far list; on the 17-m reference wake after 10 revolutions
+/// leaf 32, group 32, near group 8 took 0.23-0.26 s against 0.25-0.29 s for leaf 24, group 32
+/// without near groups (BENCHMARKS.md, one thread, loaded machine).
+///
+/// Local expansions (optional, local_size > 0; off by default: measured not to pay, below): the
+/// targets in Morton order form a hierarchy of target cells (a group, kFanout groups, ...; top
+/// cells of at most local_size targets, one OpenMP task each). A source cell with
+///     rho + c rc_max + r_t < theta |X - Y|     (Y, r_t: the target cell's box centre and radius)
+/// enters the target cell's local expansion: the second-order Taylor polynomial of its
+/// expansion's velocity about Y, exact to that order (the expansion formula evaluated on
+/// truncated Taylor arithmetic, Jet in tree_code.cpp), shifted exactly to each sub-cell's centre
+/// and evaluated at the targets. Source cells that are leaves, accepted by the whole box or no
+/// larger than r_t are passed to the sub-cells, larger ones are opened. Its error is that of the
+/// expansion plus the Taylor remainder, of order (r_t / |X - Y|)^3; error_bound() does not cover
+/// it. Why it does not pay here: one cell's local expansion costs about 40 SIMD expansion
+/// evaluations (scalar arithmetic on 10-term polynomials), and on a wake sheet most far cells
+/// are leaves just outside a group's near field, accepted by the group but not by a target cell
+/// large enough to share the cost.
 ///
 /// Error bound (per target, of the velocity): each accepted cell adds at most
 ///     E_c = |alpha|_c [(p + 2) (rho/r)^(p+1) / (r - rho)^2 + rc_max / (r - rho)^3],
@@ -52,10 +73,10 @@
 /// for a segment at distance >= D give g L rc / D^3). With the criterion, rho / r < theta, so
 /// the bound falls like theta^(p+1). error_bound() sums it over the accepted cells for each target.
 ///
-/// Threads: OpenMP over target groups (dynamic schedule); each target's sum is taken by one
-/// thread over the group's interaction list in tree order, so the result does not depend on the
-/// thread count, bit for bit. The tree build is serial (deterministic); the moments are computed
-/// per cell in parallel (each cell by one thread, in segment order).
+/// Threads: OpenMP over target groups (top target cells with local expansions; dynamic schedule);
+/// each target's sum is taken by one thread over its lists in tree order, so the result does not
+/// depend on the thread count, bit for bit. The tree build is serial (deterministic); the moments
+/// are computed per cell in parallel (each cell by one thread, in segment order).
 ///
 /// Usage:
 ///   vawt::aero::TreeSum tree({.theta = 0.5});
@@ -75,13 +96,19 @@ namespace vawt::aero {
 struct TreeOptions {
   double theta = 0.5;           ///< opening parameter (0: exact) [-]
   int order = 2;                ///< expansion order p: 0 monopole, 1 + dipole, 2 + quadrupole [-]
-  std::size_t leaf_size = 24;   ///< most segments in a leaf [-]
+  std::size_t leaf_size = 32;   ///< most segments in a leaf [-]
   std::size_t group_size = 32;  ///< targets per traversal group [-]
-  double core_factor = 2.0;     ///< c in the opening criterion rho + c rc_max < theta dist [-]
+  /// Targets per near-field group (a group's near leaves opened once more for each; 0: the
+  /// group's) [-].
+  std::size_t near_group = 8;
+  double core_factor = 2.0;  ///< c in the opening criterion rho + c rc_max < theta dist [-]
   /// Segments longer than split x the median length are cut into equal pieces (0: none) [-].
   double split = 2.0;
   /// A call with at most this many targets is summed directly (every cell opened) [-].
   std::size_t direct_below = 0;
+  /// Targets in a top target cell of the local expansions (0: none; the evaluation section of
+  /// the file comment) [-].
+  std::size_t local_size = 0;
 };
 
 class TreeSum final : public FarField {
@@ -114,11 +141,18 @@ class TreeSum final : public FarField {
   };
   /// Per group: the accepted cells and the leaves summed directly.
   struct Lists {
-    std::vector<std::size_t> far, near;
+    std::vector<std::size_t> far, near, stack;
   };
   static constexpr std::size_t kMoments = 3 + 3 + 9 + 18;  ///< M0, A, B, S_x..S_z (upper, 6 each)
 
-  void make_lists(const double box_lo[3], const double box_hi[3], Lists& l) const;
+  /// The lists of a group with the box [box_lo, box_hi], its traversal started from the cells
+  /// `start` (in order).
+  void make_lists(const double box_lo[3], const double box_hi[3],
+                  const std::vector<std::size_t>& start, Lists& l) const;
+  /// The lists of a local-expansion cell (centre Y, radius r_t, box [lo, hi]): l.far the cells
+  /// taken into its local expansion, l.near the cells where its groups start their traversal.
+  void make_local_lists(const double Y[3], double r_t, const double lo[3], const double hi[3],
+                        const std::vector<std::size_t>& start, Lists& l) const;
 
   TreeOptions opt_;
   std::size_t n_src_ = 0;                                      ///< filaments given to build()

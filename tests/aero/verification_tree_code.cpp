@@ -217,6 +217,63 @@ TEST(TreeCode, RealWake) {
   EXPECT_LT(prev, 1e-12);  // theta 0: round-off
 }
 
+// Near groups and local expansions (TreeOptions::near_group, local_size; tree_code.hpp): at theta
+// 0 nothing is accepted, so both are the direct sum to round-off; on a real wake the local
+// expansions' error falls with theta and stays near the plain tree's (the Taylor remainder of a
+// cell accepted with rho + c rc + r_t < theta |X - Y| is of order theta^3, as the expansion's own
+// truncation); the result does not depend on the thread count, bit for bit.
+TEST(TreeCode, LocalExpansionsAndNearGroups) {
+  const Cloud rc = random_cloud(3000, 700, 5);
+  aero::DirectSum d0;
+  d0.build(rc.f);
+  const Eigen::Matrix3Xd r0 = sum(d0, rc.x, rc.y, rc.z, 2);
+  for (std::size_t local : {std::size_t{0}, std::size_t{128}, std::size_t{512}}) {
+    for (std::size_t ng : {std::size_t{0}, std::size_t{4}, std::size_t{8}}) {
+      aero::TreeOptions o;
+      o.theta = 0.0;
+      o.local_size = local;
+      o.near_group = ng;
+      aero::TreeSum tree(o);
+      tree.build(rc.f);
+      EXPECT_LT(max_rel(sum(tree, rc.x, rc.y, rc.z, 2), r0), 1e-12)
+          << "local " << local << " near group " << ng;  // round-off, as ExactAtThetaZero
+      EXPECT_EQ(tree.stats().expansions, 0.0);
+    }
+  }
+  const Cloud c = vdart3_wake(216);
+  aero::DirectSum direct;
+  direct.build(c.f);
+  const Eigen::Matrix3Xd ref = sum(direct, c.x, c.y, c.z, 2);
+  std::printf("VDART3 wake, %zu filaments x %zu nodes: max |du| / max |u|, plain / local 256\n",
+              c.f.size(), c.x.size());
+  double prev = 1e300;
+  for (double theta : {0.8, 0.6, 0.5, 0.4, 0.3}) {
+    aero::TreeOptions o;
+    o.theta = theta;
+    o.group_size = 8;  // cells of 8, 32, 128 targets: a small wake's local expansions
+    aero::TreeSum plain(o);
+    plain.build(c.f);
+    o.local_size = 256;
+    aero::TreeSum local(o);
+    local.build(c.f);
+    const double ep = max_rel(sum(plain, c.x, c.y, c.z, 2), ref);
+    const Eigen::Matrix3Xd ul = sum(local, c.x, c.y, c.z, 2);
+    const double el = max_rel(ul, ref);
+    std::printf("  theta %.1f: %.2e / %.2e\n", theta, ep, el);
+    EXPECT_LT(el, prev) << theta;
+    prev = el;
+    // the local expansions change the result (they are used) ...
+    EXPECT_GT((ul - sum(plain, c.x, c.y, c.z, 2)).cwiseAbs().maxCoeff(), 0.0) << theta;
+    // ... and stay within 3x the plain tree's error (theta^3 both; measured ratio 1.2-1.9)
+    EXPECT_LT(el, 3.0 * ep) << theta;
+    if (theta == 0.5) {
+      // bit for bit on 1, 2, 3 threads
+      EXPECT_EQ((ul - sum(local, c.x, c.y, c.z, 1)).cwiseAbs().maxCoeff(), 0.0);
+      EXPECT_EQ((ul - sum(local, c.x, c.y, c.z, 3)).cwiseAbs().maxCoeff(), 0.0);
+    }
+  }
+}
+
 namespace {
 struct RunRecord {
   std::vector<double> cp_rev;  ///< CP of each revolution [-]
