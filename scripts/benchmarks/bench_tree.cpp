@@ -5,7 +5,7 @@
 // against the direct sum.
 //   bench_tree --dump FILE [REVS]          run the case (default 10 revolutions), save the wake
 //   bench_tree FILE [theta order leaf group split core_factor local_size]...
-//     (7 numbers per variant)
+//     (7 numbers per variant; NEAR_GROUP=N in the environment: TreeOptions::near_group)
 #include <time.h>
 
 #include <cmath>

@@ -45,9 +45,10 @@
 /// array per field (shared by the group), so that each target runs one long SIMD loop over each
 /// (the direct sum's kernel, aero/biot_savart_kernel.hpp, and a SIMD loop over the expansions).
 /// Small near groups shrink the near field (a box of 8 targets is closer to each of them than a
-/// box of 32), large groups share the far list; on the 17-m reference wake after 10 revolutions
-/// leaf 32, group 32, near group 8 took 0.23-0.26 s against 0.25-0.29 s for leaf 24, group 32
-/// without near groups (BENCHMARKS.md, one thread, loaded machine).
+/// box of 32: 32 % fewer pair evaluations on the 17-m reference wake after 10 revolutions) but
+/// add per-target expansions and gathers: measured about even at leaf 32, 4 % faster at leaf 64
+/// (BENCHMARKS.md, one thread, loaded machine); leaves of 48-64 against 24 save 8 % (the
+/// build and the traversal shorter, the near field a little larger).
 ///
 /// Local expansions (optional, local_size > 0; off by default: measured not to pay, below): the
 /// targets in Morton order form a hierarchy of target cells (a group, kFanout groups, ...; top
@@ -96,7 +97,7 @@ namespace vawt::aero {
 struct TreeOptions {
   double theta = 0.5;           ///< opening parameter (0: exact) [-]
   int order = 2;                ///< expansion order p: 0 monopole, 1 + dipole, 2 + quadrupole [-]
-  std::size_t leaf_size = 32;   ///< most segments in a leaf [-]
+  std::size_t leaf_size = 64;   ///< most segments in a leaf [-]
   std::size_t group_size = 32;  ///< targets per traversal group [-]
   /// Targets per near-field group (a group's near leaves opened once more for each; 0: the
   /// group's) [-].
