@@ -61,9 +61,9 @@
 /// larger than r_t are passed to the sub-cells, larger ones are opened. Its error is that of the
 /// expansion plus the Taylor remainder, of order (r_t / |X - Y|)^3; error_bound() does not cover
 /// it. Why it does not pay here: one cell's local expansion costs about 40 SIMD expansion
-/// evaluations (scalar arithmetic on 10-term polynomials), and on a wake sheet most far cells
-/// are leaves just outside a group's near field, accepted by the group but not by a target cell
-/// large enough to share the cost.
+/// evaluations (estimated from the operation count: scalar arithmetic on 10-term polynomials),
+/// and on a wake sheet most far cells are leaves just outside a group's near field, accepted by
+/// the group but not by a target cell large enough to share the cost.
 ///
 /// Error bound (per target, of the velocity): each accepted cell adds at most
 ///     E_c = |alpha|_c [(p + 2) (rho/r)^(p+1) / (r - rho)^2 + rc_max / (r - rho)^3],
