@@ -549,7 +549,7 @@ std::string exact(double v) {
 void apply_overrides(ProblemConfig& pc, const Overrides& o) {
   optimize::SearchSettings& s = pc.settings.search;
   if (!o.algorithm.empty()) {
-    const std::vector<std::string> globals = {"direct-l", "isres", "crs2", "multistart"};
+    const std::vector<std::string> globals = {"direct-l", "isres", "crs2", "multistart", "mlsl"};
     const std::vector<std::string> locals = {"cobyla", "bobyqa", "slsqp", "mma", "ccsaq"};
     std::string g = "none", l = "none";
     std::stringstream ss(o.algorithm);
@@ -562,10 +562,11 @@ void apply_overrides(ProblemConfig& pc, const Overrides& o) {
       } else if (std::find(locals.begin(), locals.end(), item) != locals.end() && l == "none") {
         l = item;
       } else if (item != "none") {
-        throw InputError("--algorithm", o.algorithm,
-                         "GLOBAL+LOCAL, GLOBAL or LOCAL with GLOBAL one of direct-l, "
-                         "isres, crs2, multistart and LOCAL one of cobyla, bobyqa, slsqp, mma, "
-                         "ccsaq");
+        throw InputError(
+            "--algorithm", o.algorithm,
+            "GLOBAL+LOCAL, GLOBAL or LOCAL with GLOBAL one of direct-l, "
+            "isres, crs2, multistart, mlsl and LOCAL one of cobyla, bobyqa, slsqp, mma, "
+            "ccsaq");
       }
     }
     if (parts == 0 || (g == "none" && l == "none")) {
@@ -682,6 +683,10 @@ ProblemConfig load_problem(const std::string& config_path, const LoadOptions& op
         throw InputError(where("variables." + key), key,
                          std::string("a numeric key the config gives, and ") + kNumericKeys);
       }
+      if (key == "rotor.rotor_speed_rpm" && !(var.lower > 0.0)) {
+        throw InputError(where("variables." + key), YAML::Dump(b),
+                         "bounds of a rotor speed above 0 rpm (the margins are ratios to nP)");
+      }
       var.start = std::clamp(bound->value, var.lower, var.upper);
       var.set = bound->set;
       p.variables.push_back(var);
@@ -770,6 +775,15 @@ ProblemConfig load_problem(const std::string& config_path, const LoadOptions& op
     }
     c->finish();
   }
+  if (!k.band_follows_speed) {  // a band of fixed speeds would not see the speed variable
+    for (const optimize::Variable& var : p.variables) {
+      if (var.key != "rotor.rotor_speed_rpm") continue;
+      throw InputError(where("constraints.band_rpm"),
+                       format_number(k.band_lo_rpm) + ", " + format_number(k.band_hi_rpm),
+                       "constraints.band_percent instead (a band that follows the "
+                       "rotor.rotor_speed_rpm variable: rotor speed -+ band_percent)");
+    }
+  }
   const auto& first = base.section_specs.front();
   const double yield = first.kind == section::SectionSpec::Kind::kNacaShell
                            ? first.shell.material.yield_stress
@@ -786,7 +800,7 @@ ProblemConfig load_problem(const std::string& config_path, const LoadOptions& op
   if (auto s = o->optional_child("search")) {
     s->expect_keys({"global", "local", "max_evals", "global_share", "seed", "xtol"});
     p.search.global = s->choice_or("global", p.search.global,
-                                   {"direct-l", "isres", "crs2", "multistart", "none"});
+                                   {"direct-l", "isres", "crs2", "multistart", "mlsl", "none"});
     p.search.local = s->choice_or("local", p.search.local,
                                   {"cobyla", "bobyqa", "slsqp", "mma", "ccsaq", "none"});
     p.search.max_evals =

@@ -91,9 +91,10 @@ inline const char* kNoGradientsWithTower =
     "of the blade-only model";
 
 struct SearchSettings {
-  /// direct-l | isres | crs2 | multistart | none (multistart: global_share of the budget as
-  /// uniform samples, then the local method from each of them in turn, best first, while the
-  /// budget lasts)
+  /// direct-l | isres | crs2 | multistart | mlsl | none (multistart: global_share of the budget
+  /// as uniform samples, then the local method from each of them in turn, best first, while the
+  /// budget lasts; mlsl: the same with a scrambled Halton sample and MLSL's start order,
+  /// optimize/search.hpp)
   std::string global = "direct-l";
   /// cobyla | bobyqa (derivative-free) | slsqp | mma | ccsaq (with gradients) | none
   std::string local = "cobyla";

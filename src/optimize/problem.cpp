@@ -148,9 +148,28 @@ std::pair<double, double> Problem::band(double rotor_speed_rpm) const {
   return {constraints.band_lo_rpm, constraints.band_hi_rpm};
 }
 
+std::vector<double> Problem::band_speeds(double rotor_speed_rpm) const {
+  const auto [lo, hi] = band(rotor_speed_rpm);
+  const int n = band_intervals(rotor_speed_rpm);
+  std::vector<double> out;
+  for (int k = 0; k <= n; ++k)
+    out.push_back(k == n ? hi : lo + (hi - lo) * k / n);
+  return out;
+}
+
+int Problem::band_intervals(double rotor_speed_rpm) const {
+  const auto [lo, hi] = band(rotor_speed_rpm);
+  if (!(hi > lo)) return 0;
+  // the fewest equal intervals no longer than the step (1e-9: a width that is a whole number of
+  // steps gives exactly those steps)
+  return std::max(1, static_cast<int>(std::ceil((hi - lo) / constraints.band_step_rpm - 1e-9)));
+}
+
 Problem::Sweep Problem::sweep(double rotor_speed_rpm) const {
   const auto [lo, hi] = band(rotor_speed_rpm);
-  return {lo, std::max(hi, constraints.overspeed_rpm), constraints.band_step_rpm};
+  const int n = band_intervals(rotor_speed_rpm);
+  return {lo, std::max(hi, constraints.overspeed_rpm),
+          n > 0 ? (hi - lo) / n : constraints.band_step_rpm};
 }
 
 namespace {
@@ -193,11 +212,16 @@ double root_stress(const beam::BeamModel& model, double omega, const beam::Stiff
 
 /// d omega / dx_i [rad/s per unit] of the solve's modes at rotor speed omega, one vector per mode,
 /// from the system at x and the systems' derivatives dsys[i].
+/// With domega_dx (the speed's own derivatives d Omega / dx_i [rad/s per unit], empty or all
+/// zero: no variable moves this speed) each total derivative adds the speed's share,
+/// (d omega / d Omega) (d Omega / dx_i), d omega / d Omega from the exact pencil derivative in
+/// Omega (modal::pencil_rotor_speed_derivative).
 std::vector<std::vector<double>> mode_gradients(const beam::MixedSystem& sys,
                                                 const std::vector<beam::MixedSystem>& dsys,
                                                 double omega, const modal::ModalSettings& ms,
                                                 const std::vector<modal::Mode>& modes,
-                                                std::vector<std::vector<double>>* dgrowth) {
+                                                std::vector<std::vector<double>>* dgrowth,
+                                                const std::vector<double>& domega_dx = {}) {
   const modal::EigenSensitivity sens(modal::pencil(sys, omega, ms), modes);
   std::vector<std::vector<double>> out(modes.size(), std::vector<double>(dsys.size(), 0.0));
   if (dgrowth) dgrowth->assign(modes.size(), std::vector<double>(dsys.size(), 0.0));
@@ -207,6 +231,16 @@ std::vector<std::vector<double>> mode_gradients(const beam::MixedSystem& sys,
     for (std::size_t k = 0; k < modes.size(); ++k) {
       out[k][i] = d[k].domega;
       if (dgrowth) (*dgrowth)[k][i] = d[k].dlambda.real();
+    }
+  }
+  if (std::any_of(domega_dx.begin(), domega_dx.end(), [](double v) { return v != 0.0; })) {
+    const std::vector<modal::ModeSensitivity> d =
+        sens.derivative(modal::pencil_rotor_speed_derivative(sys, omega, ms));
+    for (std::size_t i = 0; i < dsys.size(); ++i) {
+      for (std::size_t k = 0; k < modes.size(); ++k) {
+        out[k][i] += d[k].domega * domega_dx[i];
+        if (dgrowth) (*dgrowth)[k][i] += d[k].dlambda.real() * domega_dx[i];
+      }
     }
   }
   return out;
@@ -265,6 +299,9 @@ Evaluation Problem::evaluate(const std::vector<double>& x, int combination, bool
     // gradients: the rebuilt designs' systems, masses, areas and root stresses at x +- h e_i
     std::vector<beam::MixedSystem> dsys;
     std::vector<double> dmass(nv, 0.0), darea(nv, 0.0), dstress(nv, 0.0);
+    // the band's ends and the highest speed as the variables move them (a rotor-speed variable
+    // with the band following it) [rpm per unit]
+    std::vector<double> dlo(nv, 0.0), dhi(nv, 0.0), dtop(nv, 0.0);
     beam::MixedSystem sys;
     if (gradient) {
       sys = beam::full_system(model);
@@ -273,8 +310,9 @@ Evaluation Problem::evaluate(const std::vector<double>& x, int combination, bool
         std::vector<double> xp = x, xm = x;
         xp[i] += h;
         xm[i] -= h;
-        const Built bp = build(design(xp, combination));
-        const Built bm = build(design(xm, combination));
+        const Design cp = design(xp, combination), cm = design(xm, combination);
+        const Built bp = build(cp);
+        const Built bm = build(cm);
         const beam::MixedSystem sp = beam::full_system(bp.model);
         const beam::MixedSystem sm = beam::full_system(bm.model);
         const double w = 0.5 / h;
@@ -282,15 +320,36 @@ Evaluation Problem::evaluate(const std::vector<double>& x, int combination, bool
                                                     "gradient of " + variables[i].key));
         dmass[i] = c.blades * (bp.model.blade_mass - bm.model.blade_mass) * w;
         darea[i] = (bp.path->swept_area() - bm.path->swept_area()) * w;
-        const double om_top = core::rpm_to_rad_s(top);
-        dstress[i] = (root_stress(bp.model, om_top, c.modal.terms) -
-                      root_stress(bm.model, om_top, c.modal.terms)) *
+        // band(), max() and the speed's setter are linear where they matter: these differences
+        // are exact
+        const auto [lo_p, hi_p] = band(cp.rotor_speed_rpm);
+        const auto [lo_m, hi_m] = band(cm.rotor_speed_rpm);
+        const double top_p = std::max(hi_p, constraints.overspeed_rpm);
+        const double top_m = std::max(hi_m, constraints.overspeed_rpm);
+        dlo[i] = (lo_p - lo_m) * w;
+        dhi[i] = (hi_p - hi_m) * w;
+        dtop[i] = (top_p - top_m) * w;
+        dstress[i] = (root_stress(bp.model, core::rpm_to_rad_s(top_p), c.modal.terms) -
+                      root_stress(bm.model, core::rpm_to_rad_s(top_m), c.modal.terms)) *
                      w;
       }
     }
     modal::CampbellSettings cs;
-    const std::vector<double> band_rpm =
-        modal::sweep_speeds(lo, hi, hi > lo ? std::min(constraints.band_step_rpm, hi - lo) : 1.0);
+    const std::vector<double> band_rpm = band_speeds(c.rotor_speed_rpm);
+    // d rpm_j / dx_i of each band speed: rpm_j = lo + (hi - lo) j / N with N fixed [rpm per unit]
+    std::vector<std::vector<double>> drpm(band_rpm.size(), std::vector<double>(nv, 0.0));
+    for (std::size_t j = 0; j < band_rpm.size(); ++j) {
+      const double t = band_rpm.size() > 1
+                           ? static_cast<double>(j) / static_cast<double>(band_rpm.size() - 1)
+                           : 0.0;
+      for (std::size_t i = 0; i < nv; ++i)
+        drpm[j][i] = dlo[i] + t * (dhi[i] - dlo[i]);
+    }
+    auto rad_per_rpm = [](std::vector<double> v) {
+      for (double& vi : v)
+        vi = core::rpm_to_rad_s(vi);
+      return v;
+    };
     for (double rpm : band_rpm)
       cs.rotor_speeds.push_back(core::rpm_to_rad_s(rpm));
     cs.modal = c.modal;
@@ -318,7 +377,7 @@ Evaluation Problem::evaluate(const std::vector<double>& x, int combination, bool
       for (std::size_t j = 0; j < band_rpm.size(); ++j) {
         const double om = cs.rotor_speeds[j];
         const modal::ModalResult& r = cr.modes[j];  // the sweep's solve at om, with ms's modes
-        const auto dm = mode_gradients(sys, dsys, om, ms, r.modes, nullptr);
+        const auto dm = mode_gradients(sys, dsys, om, ms, r.modes, nullptr, rad_per_rpm(drpm[j]));
         for (std::size_t m = 0; m < cr.tracked.size(); ++m) {
           domega[m][j] = dm[nearest_mode(r.modes, cr.tracked[m].omega[j])];
         }
@@ -364,12 +423,16 @@ Evaluation Problem::evaluate(const std::vector<double>& x, int combination, bool
             continue;
           }
           std::vector<double> dclearance = zeros();
-          if (gradient) {  // d r / dx = d omega / dx / (2 pi n Omega/60 ...) at the extreme speed
+          if (gradient) {
+            // r = omega / (2 pi h) - 1, h = n rpm_j / 60 at the extreme's band speed j: d r / dx
+            // = (d omega / dx) / (2 pi h) - omega / (2 pi h^2) (n / 60) d rpm_j / dx, d omega / dx
+            // the total derivative (the speed's share in it where a variable moves the band)
             const bool above = rmin >= -rmax;
             const std::size_t j = above ? jmin : jmax;
             const double h = n * band_rpm[j] / 60.0;
             for (std::size_t i = 0; i < nv; ++i) {
-              const double dr = domega[static_cast<std::size_t>(m)][j][i] / core::two_pi / h;
+              const double dr = domega[static_cast<std::size_t>(m)][j][i] / core::two_pi / h -
+                                om[j] / core::two_pi / (h * h) * (n / 60.0) * drpm[j][i];
               dclearance[i] = 100.0 * (above ? dr : -dr);
             }
           }
@@ -429,6 +492,9 @@ Evaluation Problem::evaluate(const std::vector<double>& x, int combination, bool
       std::vector<double> df_os = zeros();
       for (int k = 1; k <= 4; ++k) {
         const double rpm = hi + 0.25 * k * (top - hi);
+        std::vector<double> drpm_k(nv);
+        for (std::size_t i = 0; i < nv; ++i)
+          drpm_k[i] = dhi[i] + 0.25 * k * (dtop[i] - dhi[i]);
         const double om = core::rpm_to_rad_s(rpm);
         const modal::ModalResult r =
             rotor_solver ? rotor_solver->solve(om, ms) : blade_solver->solve(om, ms);
@@ -443,8 +509,8 @@ Evaluation Problem::evaluate(const std::vector<double>& x, int combination, bool
           e.f1_overspeed_hz = f / core::two_pi;
           if (gradient) {
             std::vector<std::vector<double>> dgrowth;
-            const auto dm =
-                mode_gradients(sys, dsys, core::rpm_to_rad_s(rpm), ms, r.modes, &dgrowth);
+            const auto dm = mode_gradients(sys, dsys, core::rpm_to_rad_s(rpm), ms, r.modes,
+                                           &dgrowth, rad_per_rpm(drpm_k));
             for (std::size_t i = 0; i < nv; ++i)
               df_os[i] = (oscillates ? dm[0][i] : -dgrowth[0][i]) / core::two_pi;
           }

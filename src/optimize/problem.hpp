@@ -37,6 +37,19 @@
 /// same rebuilt models (the mass is linear in the walls, quadratic at most in the chord, so its
 /// difference is exact to round-off there). Each tracked mode of the Campbell sweep is matched
 /// to the solve's mode nearest in frequency at each speed.
+/// The rotor speed as a variable (rotor.rotor_speed_rpm; io requires constraints.band_percent,
+/// so that the band lo, hi = speed (1 -+ band_percent / 100) follows it): the band's speeds
+/// (band_speeds: both ends and equal intervals between, so that they move smoothly with it) and
+/// the highest speed top = max(hi, overspeed_rpm) move, and each frequency's total derivative
+/// is d omega / dx_i + (d omega / d Omega) d Omega_j / dx_i, d omega / d Omega the exact pencil
+/// derivative in the speed (modal::pencil_rotor_speed_derivative: Coriolis and the prestress
+/// and softening terms, no model rebuilt) at the same band speed Omega_j; a pair's clearance,
+/// r = f / (n Omega_j) - 1, adds -(f / (n Omega_j^2)) n d Omega_j / dx_i (the harmonic moves
+/// too). The overspeed's four speeds (hi to top) and the root stress's speed move likewise
+/// (the stress a central difference at the rebuilt designs' own top speeds). The min over the
+/// pairs and the crossings are handled as for any variable (below): the speed moves modes and
+/// harmonics relative to each other, so a pair's side (above or below nP) is still fixed on
+/// every feasible design and changes only through a crossing.
 /// Smoothness: the search gets one constraint per (mode, harmonic) pair (margin_g), not the min
 /// over them. A pair's clearance max(r_min, -r_max) is differentiated at the band speed where
 /// r takes its extreme (r = f / (n Omega) - 1 falls with speed, so that is a band end and stays
@@ -156,7 +169,15 @@ class Problem {
   double objective_reference = 1.0;
   /// Band of a design at rotor speed rotor_speed_rpm [rpm] (follows it unless band_rpm is given).
   std::pair<double, double> band(double rotor_speed_rpm) const;
-  /// The speeds of the modal sweep that covers the band and the overspeed [rpm]: lo, top, step.
+  /// The band's speeds at rotor speed rotor_speed_rpm [rpm]: both ends and band_intervals()
+  /// equal intervals between them (so that the ends, where each margin takes its extreme, move
+  /// smoothly with a rotor-speed variable; a band whose width is a whole number of
+  /// band_step_rpm gets exactly those steps). One speed for a band of zero width.
+  std::vector<double> band_speeds(double rotor_speed_rpm) const;
+  /// The fewest equal intervals of the band no longer than band_step_rpm (0: zero width).
+  int band_intervals(double rotor_speed_rpm) const;
+  /// The speeds of the modal sweep that covers the band and the overspeed [rpm]: lo, top, step
+  /// (the band's own interval, so that the sweep holds every band speed).
   struct Sweep {
     double lo = 0.0, top = 0.0, step = 1.0;
   };

@@ -9,6 +9,8 @@
 #include <map>
 #include <ostream>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "core/error.hpp"
 #include "core/units.hpp"
@@ -184,6 +186,35 @@ std::vector<std::vector<double>> sample_points(std::size_t n, int count, unsigne
   return out;
 }
 
+/// The MLSL start order over the sample history[first, last): the samples with no better
+/// sample (better()) within `radius` of them in the scaled box, best first (Rinnooy Kan &
+/// Timmer's rule: one local run per cluster), then the others, best first (the budget left after
+/// the clusters' runs goes to them, as multistart's would).
+std::vector<std::size_t> mlsl_order(const Problem& p, const std::vector<Evaluation>& history,
+                                    std::size_t first, std::size_t last, double radius) {
+  std::vector<std::size_t> order;
+  for (std::size_t i = first; i < last; ++i)
+    order.push_back(i);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return better(history[a], history[b]); });
+  std::vector<std::size_t> starts, rest;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::vector<double> uk = to_scaled(p, history[order[k]].x);
+    bool covered = false;
+    for (std::size_t j = 0; j < k && !covered; ++j) {  // the better samples
+      if (!better(history[order[j]], history[order[k]])) continue;
+      const std::vector<double> uj = to_scaled(p, history[order[j]].x);
+      double d2 = 0.0;
+      for (std::size_t i = 0; i < uk.size(); ++i)
+        d2 += (uk[i] - uj[i]) * (uk[i] - uj[i]);
+      covered = d2 < radius * radius;
+    }
+    (covered ? rest : starts).push_back(order[k]);
+  }
+  starts.insert(starts.end(), rest.begin(), rest.end());
+  return starts;
+}
+
 nlopt::algorithm global_algorithm(const std::string& name) {
   if (name == "direct-l") return nlopt::GN_DIRECT_L;
   if (name == "isres") return nlopt::GN_ISRES;
@@ -233,6 +264,47 @@ void run_stage(Context& c, nlopt::algorithm algo, bool native_constraints, int b
 
 }  // namespace
 
+std::vector<std::vector<double>> low_discrepancy_points(std::size_t n, int count, unsigned seed) {
+  static const int kPrimes[] = {2,  3,  5,  7,  11, 13, 17, 19, 23, 29, 31, 37, 41,
+                                43, 47, 53, 59, 61, 67, 71, 73, 79, 83, 89, 97, 101};
+  constexpr std::size_t kMost = sizeof(kPrimes) / sizeof(kPrimes[0]);
+  if (n > kMost) {
+    throw std::invalid_argument("low_discrepancy_points: at most " + std::to_string(kMost) +
+                                " dimensions");
+  }
+  // one digit permutation per dimension, 0 kept at 0 (a point's finite expansion stays finite)
+  std::mt19937 gen(seed);
+  std::vector<std::vector<int>> perm(n);
+  for (std::size_t d = 0; d < n; ++d) {
+    perm[d].resize(static_cast<std::size_t>(kPrimes[d]));
+    for (int k = 0; k < kPrimes[d]; ++k)
+      perm[d][static_cast<std::size_t>(k)] = k;
+    std::shuffle(perm[d].begin() + 1, perm[d].end(), gen);
+  }
+  std::vector<std::vector<double>> out(static_cast<std::size_t>(std::max(0, count)));
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    out[k].resize(n);
+    for (std::size_t d = 0; d < n; ++d) {
+      const int b = kPrimes[d];
+      double f = 1.0, v = 0.0;
+      for (std::size_t i = k + 1; i > 0; i /= static_cast<std::size_t>(b)) {  // index 0 (the
+        f /= b;                                                               // origin) skipped
+        v += f * perm[d][i % static_cast<std::size_t>(b)];
+      }
+      out[k][d] = v;
+    }
+  }
+  return out;
+}
+
+double mlsl_critical_distance(std::size_t n, int count) {
+  if (count < 2) return 0.0;
+  constexpr double kSigma = 4.0;
+  const double dn = static_cast<double>(n), N = static_cast<double>(count);
+  return std::pow(std::tgamma(1.0 + 0.5 * dn) * kSigma * std::log(N) / N, 1.0 / dn) /
+         std::sqrt(core::pi);
+}
+
 SearchResult run_search(Problem& p, std::ostream* log, const std::atomic<bool>* stop) {
   const auto t0 = std::chrono::steady_clock::now();
   SearchResult r;
@@ -268,16 +340,18 @@ SearchResult run_search(Problem& p, std::ostream* log, const std::atomic<bool>* 
     const int global_budget = p.search.global == "none" || p.search.local == "none"
                                   ? (p.search.global == "none" ? 0 : per - 1)
                                   : static_cast<int>(p.search.global_share * per);
-    const bool multistart = p.search.global == "multistart";
+    const bool mlsl = p.search.global == "mlsl";
+    const bool multistart = p.search.global == "multistart" || mlsl;
     if (global_budget > 0 && !multistart) {
       c.stage = "global";
       nlopt::srand(p.search.seed + static_cast<unsigned>(ci));
       std::vector<double> ug = u;
       run_stage(c, global_algorithm(p.search.global), false, global_budget, ug, 0.0);
-    } else if (global_budget > 0) {  // multistart: a uniform sample, scored without gradients
+    } else if (global_budget > 0) {  // multistart / mlsl: a sample, scored without gradients
       c.stage = "global";
-      for (const auto& us :
-           sample_points(u.size(), global_budget, p.search.seed + static_cast<unsigned>(ci))) {
+      const unsigned seed = p.search.seed + static_cast<unsigned>(ci);
+      for (const auto& us : mlsl ? low_discrepancy_points(u.size(), global_budget, seed)
+                                 : sample_points(u.size(), global_budget, seed)) {
         if ((stop && stop->load()) || c.budget_left <= 0) break;
         evaluate(c, us);
       }
@@ -288,11 +362,16 @@ SearchResult run_search(Problem& p, std::ostream* log, const std::atomic<bool>* 
       // from the best point of this combination (multistart: from each sample point in turn,
       // best first, while the budget lasts)
       std::vector<std::size_t> order;
-      for (std::size_t i = first; i < r.history.size(); ++i)
-        order.push_back(i);
-      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-        return better(r.history[a], r.history[b]);
-      });
+      if (mlsl) {  // the samples: the start design and the global stage's points
+        order = mlsl_order(p, r.history, first, r.history.size(),
+                           mlsl_critical_distance(u.size(), used));
+      } else {
+        for (std::size_t i = first; i < r.history.size(); ++i)
+          order.push_back(i);
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+          return better(r.history[a], r.history[b]);
+        });
+      }
       const std::size_t runs = multistart ? order.size() : 1;
       const bool native = p.search.local != "bobyqa";
       c.gradient = gradient_local(p.search.local);

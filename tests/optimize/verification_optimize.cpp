@@ -161,7 +161,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Algorithms{"none", "cobyla"}, Algorithms{"direct-l", "cobyla"},
                       Algorithms{"crs2", "bobyqa"}, Algorithms{"isres", "cobyla"},
                       Algorithms{"none", "slsqp"}, Algorithms{"none", "mma"},
-                      Algorithms{"multistart", "ccsaq"}),
+                      Algorithms{"multistart", "ccsaq"}, Algorithms{"mlsl", "slsqp"}),
     [](const auto& param_info) {
       std::string n = std::string(param_info.param.global) + "_" + param_info.param.local;
       for (char& c : n) {
@@ -874,6 +874,76 @@ TEST(Gradients, StationVariablesMatchCentralDifferencesOfTheEvaluation) {
   const double worst = expect_gradients_match(p, x);
   std::cout << "station gradients: worst |analytic - central difference| / row scale " << worst
             << "\n";
+}
+
+// The rotor speed as a variable (configs/optimize-17m-stations-speed.yaml: the 12 station
+// variables and rotor.rotor_speed_rpm, the band the speed -+ 4 %): its derivatives chain the
+// exact d omega / d Omega of each mode with the band speeds' and the harmonics' motion, against
+// central differences of the whole evaluation (same step and tolerance as the station variables;
+// the speed's step, 1e-3 of 20 rpm, keeps the band's 4 intervals). At 46.5 rpm the band is
+// 44.64-48.36 rpm, not a whole number of steps (equal intervals of 0.93 rpm). Then with the
+// overspeed set below the band (the highest speed is the band's top, which the speed moves): the
+// overspeed constraint and the root stress depend on the speed too.
+TEST(Gradients, RotorSpeedVariableMatchesCentralDifferencesOfTheEvaluation) {
+  optimize::Problem p =
+      drivers::load_design_search(test::source_path("configs/optimize-17m-stations-speed.yaml"))
+          .problem;
+  p.objective_reference = 1.0;
+  ASSERT_EQ(p.variables.size(), 13u);
+  ASSERT_EQ(p.variables[12].key, "rotor.rotor_speed_rpm");
+  EXPECT_EQ(p.band_intervals(46.5), 4);
+  const std::vector<double> x = {0.70,   0.0045, 0.009, 0.55,  0.004, 0.007, 0.50,
+                                 0.0035, 0.006,  0.62,  0.005, 0.010, 46.5};
+  const double worst = expect_gradients_match(p, x);
+  // the speed's own column is not trivially zero: the margins move with it [per rpm]
+  const optimize::Evaluation e = p.evaluate(x, 0, true);
+  double largest = 0.0;
+  for (const auto& row : e.dmargin_g)
+    largest = std::max(largest, std::abs(row[12]));
+  EXPECT_GT(largest, 0.05);       // a 5 % margin, r ~ 1/Omega: d r / d rpm ~ 1 / 46.5 ~ 2 % per rpm
+  EXPECT_EQ(e.dscaled[12], 0.0);  // the mass does not depend on the speed
+  p.constraints.overspeed_rpm = 40.0;
+  const optimize::Evaluation e2 = p.evaluate(x, 0, true);
+  EXPECT_NE(e2.dg[3][12], 0.0);  // the root stress at the band's top [per rpm]
+  const double worst2 = expect_gradients_match(p, x);
+  std::cout << "rotor-speed gradients: worst |analytic - central difference| / row scale " << worst
+            << ", with the overspeed below the band " << worst2 << "\n";
+}
+
+// mlsl's sample: each 1-D projection of the first b^2 points of base b is stratified (one point
+// in each interval of width b^-2) whatever the seed, which a uniform random sample of the same
+// size misses with near certainty; seeds give other points. MLSL's critical distance: the ball
+// of radius r holds sigma ln N / N of the unit box (n-ball volume pi^(n/2) r^n / Gamma(1 + n/2)).
+TEST(Search, MlslSampleIsStratifiedAndItsRadiusTheBallOfItsRule) {
+  const int primes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41};
+  for (unsigned seed : {1u, 2u}) {
+    for (std::size_t d = 0; d < 13; ++d) {
+      const int b = primes[d], n = b * b;
+      const auto pts = optimize::low_discrepancy_points(13, n, seed);
+      std::vector<int> hits(static_cast<std::size_t>(n), 0);
+      for (const auto& u : pts) {
+        ASSERT_GE(u[d], 0.0);
+        ASSERT_LT(u[d], 1.0);
+        // the first b^2 - 1 points lie on the grid k / b^2 itself: 1e-9 keeps a point that
+        // round-off puts just below its grid value in its own interval
+        ++hits[static_cast<std::size_t>(std::floor(u[d] * n + 1e-9))];
+      }
+      EXPECT_EQ(*std::min_element(hits.begin(), hits.end()), 1) << "base " << b;
+      EXPECT_EQ(*std::max_element(hits.begin(), hits.end()), 1) << "base " << b;
+    }
+  }
+  EXPECT_EQ(optimize::low_discrepancy_points(4, 50, 3), optimize::low_discrepancy_points(4, 50, 3));
+  EXPECT_NE(optimize::low_discrepancy_points(4, 50, 3), optimize::low_discrepancy_points(4, 50, 4));
+  EXPECT_THROW((void)optimize::low_discrepancy_points(27, 5, 1), std::invalid_argument);
+  for (std::size_t n : {1u, 2u, 3u, 4u, 13u}) {
+    const int count = 60;
+    const double r = optimize::mlsl_critical_distance(n, count);
+    const double dn = static_cast<double>(n);
+    const double ball =
+        std::pow(core::pi, 0.5 * dn) * std::pow(r, dn) / std::tgamma(1.0 + 0.5 * dn);
+    EXPECT_NEAR(ball, 4.0 * std::log(60.0) / 60.0, 1e-12) << n;
+  }
+  EXPECT_EQ(optimize::mlsl_critical_distance(4, 1), 0.0);
 }
 
 // Every station set to the same section is the uniform blade: the stations config at x equals

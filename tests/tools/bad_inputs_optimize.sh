@@ -77,6 +77,18 @@ check station_index "optimize.variables.section.stations[7].chord_m: got '7', ex
   -- "$work/bad-station_index.yaml"
 mks station_key 's/section.stations\[2\].chord_m:/section.stations[2].chord_mm:/'
 check station_key optimize.variables.section.stations[2].chord_mm -- "$work/bad-station_key.yaml"
+# the rotor speed as a variable: its band must follow it (band_percent), its bounds above 0 rpm;
+# mlsl is a global method (one of the list)
+sp="$cfgdir/optimize-17m-stations-speed.yaml"
+mksp() {  # mksp NAME SED_EXPRESSION : a broken copy of the rotor-speed config
+  sed -e "s|airfoil: \([^/]\)|airfoil: $cfgdir/\1|" -e "$2" "$sp" >"$work/bad-$1.yaml"
+}
+mksp speed_band 's/band_percent: 4/band_rpm: [48, 52]/'
+check speed_band "optimize.constraints.band_rpm: got '48, 52', expected constraints.band_percent" \
+  -- "$work/bad-speed_band.yaml"
+mksp speed_bound 's/rotor.rotor_speed_rpm: \[40, 60\]/rotor.rotor_speed_rpm: [0, 60]/'
+check speed_bound optimize.variables.rotor.rotor_speed_rpm -- "$work/bad-speed_bound.yaml"
+check mlsl_local "multistart, mlsl and LOCAL" -- "$good" --algorithm mlsl+lbfgs
 mkdir -p "$work/dir.yaml"
 check dir_config "a directory" -- "$work/dir.yaml"
 
