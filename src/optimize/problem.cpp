@@ -168,8 +168,10 @@ int Problem::band_intervals(double rotor_speed_rpm) const {
 Problem::Sweep Problem::sweep(double rotor_speed_rpm) const {
   const auto [lo, hi] = band(rotor_speed_rpm);
   const int n = band_intervals(rotor_speed_rpm);
-  return {lo, std::max(hi, constraints.overspeed_rpm),
-          n > 0 ? (hi - lo) / n : constraints.band_step_rpm};
+  const double step = n > 0 ? (hi - lo) / n : constraints.band_step_rpm;
+  // the first sweep point at or above the overspeed (1e-9: one that lands on it is it)
+  const double top = std::max(hi, constraints.overspeed_rpm);
+  return {lo, lo + step * std::ceil((top - lo) / step - 1e-9), step};
 }
 
 namespace {

@@ -177,7 +177,8 @@ class Problem {
   /// The fewest equal intervals of the band no longer than band_step_rpm (0: zero width).
   int band_intervals(double rotor_speed_rpm) const;
   /// The speeds of the modal sweep that covers the band and the overspeed [rpm]: lo, top, step
-  /// (the band's own interval, so that the sweep holds every band speed).
+  /// (the band's own interval, so that the sweep holds every band speed; top the first of its
+  /// points at or above the overspeed).
   struct Sweep {
     double lo = 0.0, top = 0.0, step = 1.0;
   };

@@ -31,19 +31,28 @@ grep -q "^vawt-optimize: eval .* feasible" "$out/search.stderr" || { echo "no pr
 "$modal" "$out/search/best.yaml" --out "$out/reanalysis" --quiet
 python3 - "$out/search/summary.json" "$out/reanalysis/campbell.csv" "$out/search/history.csv" \
   "$out/search/verify.csv" <<'PY'
-import csv, json, math, os, sys
+import csv, json, math, os, re, sys
 s = json.load(open(sys.argv[1]))
 k = s["problem"]["constraints"]
 assert s["feasible"] is True, s["limiting"]
 rows = list(csv.DictReader(open(sys.argv[2])))
-lo, hi = k["band_rpm"]
+if k["band_rpm"] is not None:
+    lo, hi = k["band_rpm"]
+else:  # the band follows the best design's rotor speed (a variable, or the config's)
+    rpm = s["variables"].get("rotor.rotor_speed_rpm")
+    if rpm is None:
+        text = open(os.path.join(os.path.dirname(sys.argv[1]), "best.yaml")).read()
+        rpm = float(re.search(r"rotor_speed_rpm:\s*([0-9.eE+-]+)", text).group(1))
+    lo, hi = rpm * (1 - k["band_percent"] / 100), rpm * (1 + k["band_percent"] / 100)
 freq = {}
 for r in rows:
     freq.setdefault(int(r["mode"]), {})[float(r["rpm"])] = float(r["freq_hz"])
 worst = (math.inf, None)
 for m in range(1, k["modes"] + 1):
-    speeds = sorted(w for w in freq[m] if lo - 1e-9 <= w <= hi + 1e-9)
-    assert speeds[0] == lo and speeds[-1] == hi, (m, speeds)
+    # the campbell.csv speeds are written to 10 digits: the band's ends to that
+    tol = 1e-8 * hi
+    speeds = sorted(w for w in freq[m] if lo - tol <= w <= hi + tol)
+    assert abs(speeds[0] - lo) <= tol and abs(speeds[-1] - hi) <= tol, (m, lo, hi, speeds)
     for n in range(1, k["harmonics"] + 1):
         prev = None
         for w in speeds:

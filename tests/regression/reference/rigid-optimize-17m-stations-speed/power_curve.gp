@@ -1,0 +1,10 @@
+set terminal pngcairo size 900,600 font ',11'
+set output 'power_curve.png'
+set title 'Power curve: optimize-17m-stations-speed at 50 rpm'
+set xlabel 'tip-speed ratio R Omega / U [-]'
+set ylabel 'CP (last revolution) [-]'
+set grid
+plot '-' w lp pt 7 lw 2 title 'vawt free-vortex model'
+3 0.36695
+4.5 0.471759
+e
