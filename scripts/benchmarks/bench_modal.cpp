@@ -1,12 +1,16 @@
 // Modal-engine benchmark (issue "Foundation and the modal engine", Speed):
 //  1. the full 17-m Campbell sweep: configs/sandia-17m.yaml, 368 elements, 0-120 rpm in 1-rpm
 //     steps, 10 tracked modes, Coriolis on, with 1 and 2 threads (best of 3), cold Arnoldi at
-//     every speed and with continuation (CampbellSettings::continuation, issue 12);
+//     every speed and with continuation (CampbellSettings::continuation, issue 12), each sweep
+//     compared with the 1-thread cold one (frequencies, damping, labels, tracking);
 //  2. the dense reference (condensed K, Eigen::EigenSolver on the 2n state matrix) against the
 //     sparse engine at one speed, on growing meshes until a dense solve takes about a minute.
 // Prints the figures that go into BENCHMARKS.md.
+//   bench_modal [DENSE_BUDGET_S] [sweep]   (sweep: only the 1-thread sweeps, cold then
+//   continuation)
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <utility>
@@ -39,22 +43,45 @@ int main(int argc, char** argv) {
   std::printf("Campbell sweep: %d elements, %zu speeds, %d modes (+%d tracking), Coriolis on\n",
               model.elements(), modal::sweep_speeds(0, 120, 1).size(), cs.modal.modes,
               cs.extra_modes);
-  for (const auto& [threads, continuation] :
-       std::vector<std::pair<int, bool>>{{1, false}, {2, false}, {1, true}, {2, true}}) {
+  // argv[2] == "sweep": the sweep only, 1 thread (cold, then continuation, back to back)
+  const bool sweep_only = argc > 2 && std::string(argv[2]) == "sweep";
+  std::vector<std::pair<int, bool>> runs{{1, false}, {1, true}, {2, false}, {2, true}};
+  if (sweep_only) runs.resize(2);
+  modal::CampbellResult reference;
+  for (const auto& [threads, continuation] : runs) {
     cs.threads = threads;
     cs.continuation = continuation;
     std::vector<double> t;
+    modal::CampbellResult res;
     for (int rep = 0; rep < 3; ++rep) {
       const auto t0 = clock_type::now();
-      const auto res = modal::campbell_sweep(model, cs);
+      res = modal::campbell_sweep(model, cs);
       t.push_back(seconds(t0));
       if (res.tracked.size() != 10) return 1;
     }
     std::sort(t.begin(), t.end());
-    std::printf("  %s, threads %d: best %.3f s, median %.3f s (%.1f ms per speed per thread)\n",
+    std::printf("  %s, threads %d: best %.3f s, median %.3f s (%.1f ms per speed per thread)",
                 continuation ? "continuation" : "cold Arnoldi", threads, t[0], t[1],
                 1e3 * t[0] * threads / 121.0);
+    if (threads == 1 && !continuation) reference = res;
+    // against the 1-thread cold sweep: largest relative frequency difference, largest damping
+    // difference, and whether every tracked mode has the same labels and indices
+    double df = 0.0, dz = 0.0;
+    bool same = true;
+    for (std::size_t j = 0; j < res.tracked.size(); ++j) {
+      const auto& a = res.tracked[j];
+      const auto& b = reference.tracked[j];
+      for (std::size_t k = 0; k < a.omega.size(); ++k) {
+        df = std::max(df, std::abs(a.omega[k] - b.omega[k]) / b.omega[k]);
+        dz = std::max(dz, std::abs(a.damping[k] - b.damping[k]));
+      }
+      same = same && a.label == b.label && a.index == b.index;
+    }
+    std::printf("; vs 1-thread cold: max rel. frequency diff %.1e, max damping diff %.1e, %s\n", df,
+                dz, same ? "labels and tracking identical" : "LABELS OR TRACKING DIFFER");
+    std::fflush(stdout);
   }
+  if (sweep_only) return 0;
 
   std::printf("\nDense reference vs sparse engine, one speed (50.6 rpm), 10 modes, Coriolis on\n");
   std::printf("  %8s %8s %12s %12s %10s %14s\n", "elements", "states", "dense [s]", "sparse [s]",

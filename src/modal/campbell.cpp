@@ -167,29 +167,32 @@ CampbellResult campbell_sweep(const beam::BeamModel& model, const CampbellSettin
     }
   }
   out.tracked.resize(static_cast<std::size_t>(nt));
-  std::vector<Eigen::VectorXcd> prev(static_cast<std::size_t>(nt));
+  // the tracked shapes of the previous speed and M times their D rows (kept, not recomputed)
+  std::vector<Eigen::VectorXcd> prev(static_cast<std::size_t>(nt)), prev_M(prev.size());
+  std::vector<Eigen::VectorXcd> cand, Mcand;
   for (long k = 0; k < solved; ++k) {
     const ModalResult& r = results[static_cast<std::size_t>(k)];
     std::vector<int> pick(static_cast<std::size_t>(nt));
     std::vector<double> conf(static_cast<std::size_t>(nt), 1.0);
+    const auto nc = static_cast<Eigen::Index>(r.modes.size());
+    const Eigen::Index nD = model.nD();
+    cand.resize(static_cast<std::size_t>(nc));
+    Mcand.resize(cand.size());
+    for (std::size_t c = 0; c < cand.size(); ++c) {
+      cand[c] = r.modes[c].shape.segment(6, nD);
+      Mcand[c] = mass_times(model, r.modes[c].shape);
+    }
     if (k == 0) {
       for (int j = 0; j < nt; ++j)
         pick[static_cast<std::size_t>(j)] = j;
     } else {
-      const auto nc = static_cast<Eigen::Index>(r.modes.size());
-      const Eigen::Index nD = model.nD();
-      std::vector<Eigen::VectorXcd> cand(static_cast<std::size_t>(nc)), Mcand(cand.size());
-      for (std::size_t c = 0; c < cand.size(); ++c) {
-        cand[c] = r.modes[c].shape.segment(6, nD);
-        Mcand[c] = mass_times(model, r.modes[c].shape);
-      }
       Eigen::MatrixXd macs(nt, nc);
       for (int j = 0; j < nt; ++j) {
         const Eigen::VectorXcd a = prev[static_cast<std::size_t>(j)].segment(6, nD);
-        const Eigen::VectorXcd Ma = mass_times(model, prev[static_cast<std::size_t>(j)]);
         for (Eigen::Index c = 0; c < nc; ++c) {
-          macs(j, c) = mac_with(a, Ma, cand[static_cast<std::size_t>(c)],
-                                Mcand[static_cast<std::size_t>(c)]);
+          macs(j, c) =
+              mac_with(a, prev_M[static_cast<std::size_t>(j)], cand[static_cast<std::size_t>(c)],
+                       Mcand[static_cast<std::size_t>(c)]);
         }
       }
       pick = detail::min_cost_assignment(1.0 - macs.array());
@@ -207,6 +210,8 @@ CampbellResult campbell_sweep(const beam::BeamModel& model, const CampbellSettin
                               [static_cast<std::size_t>(pick[static_cast<std::size_t>(j)])]);
       t.index.push_back(pick[static_cast<std::size_t>(j)]);
       prev[static_cast<std::size_t>(j)] = m.shape;
+      prev_M[static_cast<std::size_t>(j)] =
+          Mcand[static_cast<std::size_t>(pick[static_cast<std::size_t>(j)])];
     }
   }
   if (settings.keep_modes) out.modes = std::move(results);

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "modal/detail/hungarian.hpp"
+#include "modal/eigen_solver.hpp"
 #include "modal/resonance.hpp"
 #include "test_util.hpp"
 
@@ -59,4 +60,29 @@ TEST(Resonance, MarginsAndFlags) {
   EXPECT_NEAR(rows[2].margin_percent, 100.0 / 6.0, 1e-12);
   EXPECT_EQ(rows[2].nearest_bp_n, 8);  // 7 Hz against 2, 4, 6, 8 ... P: 6P and 8P tie; 1/8 < 1/6
   EXPECT_NEAR(rows[2].bp_margin_percent, 12.5, 1e-12);
+}
+
+TEST(NormalizeShape, LargestTranslationBecomesOneAndRotationsAreIgnored) {
+  // Two nodes (u chi1 v chi2 w alpha each). The rotations chi1 and alpha are the largest entries
+  // but only u, v, w count; of the translations w at node 1 is largest (|3 - 4i| = 5), and the
+  // tie with u at node 0 (|-5| = 5, found first) keeps the first: the mirror images of a
+  // symmetric mode have equal magnitudes, so the choice must not depend on round-off.
+  using C = std::complex<double>;
+  Eigen::VectorXcd x(12);
+  x << C(-5, 0), C(40, 0), C(1, 1), C(0, 0), C(2, 0), C(0, 90),   // node 0
+      C(0.5, 0), C(0, 0), C(0, -2), C(0, 0), C(3, -4), C(70, 0);  // node 1
+  const Eigen::VectorXcd y0 = x;
+  modal::normalize_shape(x);
+  // divided by x(0) = -5 exactly: every entry is the original over -5 (exact in binary here)
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    EXPECT_EQ(x(i), y0(i) / C(-5, 0)) << "entry " << i;
+  }
+  EXPECT_EQ(x(0), C(1, 0));
+  // with the tie broken the other way (u smaller), w at node 1 is the reference: phase 0 there
+  x = y0;
+  x(0) = C(-4.9, 0);
+  modal::normalize_shape(x);
+  EXPECT_NEAR(std::abs(x(10) - C(1, 0)), 0.0, 1e-15);  // round-off of one complex division
+  for (const int i : {0, 2, 4, 6, 8, 10})
+    EXPECT_LE(std::abs(x(i)), 1.0 + 1e-15);
 }
