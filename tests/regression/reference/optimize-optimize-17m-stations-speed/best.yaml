@@ -3,7 +3,7 @@
 name: optimize-17m-stations-speed-best
 rotor:
   blades: 2
-  rotor_speed_rpm: 40.000000000000036
+  rotor_speed_rpm: 40
 geometry:
   type: sandia
   equator_radius_m: 8.365
@@ -13,46 +13,46 @@ section:
   stations:
     - s_over_length: 0.0
       type: naca_shell
-      chord_m: 0.66086425021079309
+      chord_m: 0.6608642468718553
       thickness_ratio: 0.18
-      wall_thickness_m: 0.002
+      wall_thickness_m: 0.0020000000000000035
       spar:
         end_x_over_c: 0.3
-        wall_thickness_m: 0.002
+        wall_thickness_m: 0.0020000000000000031
       material: aluminium-6063-t6
     - s_over_length: 0.3333333333333333
       type: naca_shell
-      chord_m: 0.63244586415323556
+      chord_m: 0.63244587443191747
       thickness_ratio: 0.18
       wall_thickness_m: 0.002
       spar:
         end_x_over_c: 0.3
-        wall_thickness_m: 0.002
+        wall_thickness_m: 0.0020000000000000052
       material: aluminium-6063-t6
     - s_over_length: 0.6666666666666666
       type: naca_shell
-      chord_m: 0.47160987302975699
+      chord_m: 0.47160986297362095
+      thickness_ratio: 0.18
+      wall_thickness_m: 0.0020000000000000039
+      spar:
+        end_x_over_c: 0.3
+        wall_thickness_m: 0.0020000000000000104
+      material: aluminium-6063-t6
+    - s_over_length: 1.0
+      type: naca_shell
+      chord_m: 0.35000000000000053
       thickness_ratio: 0.18
       wall_thickness_m: 0.002
       spar:
         end_x_over_c: 0.3
         wall_thickness_m: 0.002
-      material: aluminium-6063-t6
-    - s_over_length: 1.0
-      type: naca_shell
-      chord_m: 0.34999999999999998
-      thickness_ratio: 0.18
-      wall_thickness_m: 0.002
-      spar:
-        end_x_over_c: 0.3
-        wall_thickness_m: 0.0020000000000000451
       material: aluminium-6063-t6
 structure:
   mesh_elements: 64
 modal:
   modes: 8
-  rpm_min: 38.400000000000034
-  rpm_max: 70.400000000000063
+  rpm_min: 38.399999999999999
+  rpm_max: 70.400000000000034
   rpm_step: 0.80000000000000071
 aero:
   airfoil: <data>/airfoils/cactus/NACA_0018.dat
