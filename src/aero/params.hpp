@@ -57,6 +57,12 @@ enum class VelocityPoint { kMidpoint, kElementEnds };
 /// README "What is left of the step error").
 enum class WakeOrigin { kTrailingEdge, kBoundLine, kTrailingEdgeUnconvected };
 
+/// How the NE elements divide a blade's arc length L: equal lengths, or cosine spacing, node k at
+/// s_k = L (1 - cos(pi k / NE)) / 2, the elements shortest at the two ends of the blade (where
+/// the circulation falls to zero and the trailing vorticity is strongest), the spacing of
+/// lifting-line and vortex-lattice codes that converge faster in the elements on a finite wing.
+enum class ElementSpacing { kUniform, kCosine };
+
 /// How the older wake's induced velocity is summed (aero/far_field.hpp): the direct
 /// O(targets x filaments) sum, the reference, or the tree code (aero/tree_code.hpp), an
 /// approximation controlled by AeroParams::wake_theta.
@@ -77,8 +83,9 @@ struct AeroParams {
   geometry::BladePathPtr path;  ///< quarter-chord line of each blade, meridional plane (r, z) [m]
   int blades = 2;               ///< NB [-]
   int elements = 23;            ///< NE per blade [-]
-  double chord = 0.61;          ///< C [m]
-  double pitch = 0.0;           ///< blade preset pitch, chord turned about s toward n [rad]
+  ElementSpacing element_spacing = ElementSpacing::kUniform;  ///< the elements' lengths
+  double chord = 0.61;                                        ///< C [m]
+  double pitch = 0.0;  ///< blade preset pitch, chord turned about s toward n [rad]
   /// Pitch along the span (aero/flow_curvature.hpp, pitch_at): stations s/L (from the top hub,
   /// ascending, in [0, 1]) and the pitch there [rad], linear in between and constant beyond;
   /// empty: `pitch` everywhere. Both the same size.

@@ -57,8 +57,12 @@ VortexModel::VortexModel(AeroParams params, OperatingPoint op, std::unique_ptr<F
   validate(params_, op_);
   if (params_.core_radius <= 0.0) params_.core_radius = 0.05 * params_.chord;
   const double L = params_.path->length();
-  for (int k = 0; k <= params_.elements; ++k)
-    s_node_.push_back(L * k / params_.elements);
+  for (int k = 0; k <= params_.elements; ++k) {
+    const double f = static_cast<double>(k) / params_.elements;
+    s_node_.push_back(params_.element_spacing == ElementSpacing::kCosine
+                          ? 0.5 * L * (1.0 - std::cos(core::pi * f))
+                          : L * f);
+  }
   state_.blades.resize(static_cast<std::size_t>(params_.blades));
   for (int b = 0; b < params_.blades; ++b) {
     phase_.push_back(core::two_pi * b / params_.blades);

@@ -54,6 +54,7 @@ RigidRun run_rigid(const RigidSettings& s, const core::OperatingPoint& op, io::S
   const double rho = s.params.air_density, area = model.swept_area();
   const double L = s.params.path->length();
   // stations: the element whose midpoint is nearest
+  const std::vector<double>& sn = model.node_arc_lengths();
   std::vector<std::size_t> station_elem;
   for (double st : s.stations) {
     const double sv = st * L;
@@ -61,7 +62,7 @@ RigidRun run_rigid(const RigidSettings& s, const core::OperatingPoint& op, io::S
     double bd = 1e300;
     const auto ne = static_cast<std::size_t>(s.params.elements);
     for (std::size_t e = 0; e < ne; ++e) {
-      const double mid = (static_cast<double>(e) + 0.5) * L / static_cast<double>(ne);
+      const double mid = 0.5 * (sn[e] + sn[e + 1]);
       if (std::abs(mid - sv) < bd) {
         bd = std::abs(mid - sv);
         best = e;
@@ -394,6 +395,8 @@ void write_rigid_study(const io::Case& c, const RigidSettings& s, const std::vec
       {"model",
        {{"blades", p.blades},
         {"elements", p.elements},
+        {"element_spacing",
+         p.element_spacing == aero::ElementSpacing::kCosine ? "cosine" : "uniform"},
         {"chord_m", p.chord},
         {"airfoil", s.airfoil_file},
         {"reynolds", p.fixed_reynolds ? "fixed" : "variable"},

@@ -736,6 +736,7 @@ AeroConfig read_aero(const std::optional<Node>& a, const Case& c) {
                   "airfoil_reynolds",
                   "chord_m",
                   "elements",
+                  "element_spacing",
                   "reynolds",
                   "fixed_reynolds",
                   "clamp_reynolds",
@@ -774,6 +775,9 @@ AeroConfig read_aero(const std::optional<Node>& a, const Case& c) {
   if (p.elements < 1) {
     throw InputError(a->path() + ".elements", std::to_string(p.elements), "at least 1 element");
   }
+  p.element_spacing = a->choice_or("element_spacing", "uniform", {"uniform", "cosine"}) == "cosine"
+                          ? aero::ElementSpacing::kCosine
+                          : aero::ElementSpacing::kUniform;
   p.fixed_reynolds = a->choice_or("reynolds", "variable", {"variable", "fixed"}) == "fixed";
   if (p.fixed_reynolds) {
     p.reynolds = a->positive("fixed_reynolds", "the Reynolds number of the fixed-Re mode");

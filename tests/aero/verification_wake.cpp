@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <vector>
 
 #include "aero/vortex_model.hpp"
 #include "aero_cases.hpp"
@@ -350,4 +351,67 @@ TEST(Wake, UnconvectedReleaseMeetsTheStepTargetOnThe17mRotor) {
   EXPECT_LT(std::abs(uc80 - uc40) / uc80, 0.01);
   // and it stays near the convected release's value at 80 steps (their limits agree, 0.41)
   EXPECT_NEAR(uc80, te80, 0.02 * te80);
+}
+
+namespace {
+
+/// Lift slope of the AR-8 wing of TranslatingWingMatchesPrandtlsLiftingLine with `elements`
+/// elements spaced as `spacing`, its wake released every half chord, after 30 chords [1/rad].
+double wing_slope(int elements, aero::ElementSpacing spacing) {
+  const double chord = 1.0, span = 8.0, U = 10.0, alpha = core::deg_to_rad(2.0);
+  aero::AeroParams p;
+  p.path = geometry::make_straight_path({5.0, 5.0, span});
+  p.blades = 1;
+  p.elements = elements;
+  p.element_spacing = spacing;
+  p.chord = chord;
+  p.pitch = alpha;
+  p.airfoil = std::make_shared<aero::AirfoilTable>(test::linear_lift_table());
+  p.fixed_reynolds = true;
+  p.reynolds = 1e6;
+  aero::VortexModel m(p, {0.0, U, 0.5 * chord / U});
+  for (int n = 0; n < 60; ++n)
+    m.step();
+  double lift = 0.0;
+  for (const auto& e : m.loads()[0])
+    lift += e.cl * e.length;
+  return lift / span / alpha;
+}
+
+}  // namespace
+
+TEST(Wake, CosineElementSpacingPutsTheNodesAtTheClosedFormAndHelpsACoarseWing) {
+  // aero.element_spacing: cosine puts node k at s_k = L (1 - cos(pi k / NE)) / 2; on the AR-8
+  // wing of TranslatingWingMatchesPrandtlsLiftingLine it brings the coarse lattice nearer the
+  // lifting line (the tip elements resolve the tip vortex's downwash). Measured lift slope
+  // (/rad; lifting line 4.8377): 6 / 12 / 24 / 48 elements uniform 5.1200 / 5.0070 / 4.9332 /
+  // 4.8971, cosine 5.0693 / 4.9698 / 4.9448 / 4.9283. Cosine wins at 6 and 12 elements, not
+  // beyond: its tip elements (8.6 mm at 48) get shorter than the fixed core (5 % chord, 50 mm),
+  // which smears the tip vortex they shed and leaves the lift high (README issue 10, "What is
+  // left of the step error"); on VDART3 the option does not meet the element target either.
+  const double ll = lifting_line_slope(8.0, 2 * core::pi, 80);
+  {
+    auto p = test::vdart3(true);
+    p.elements = 12;
+    p.element_spacing = aero::ElementSpacing::kCosine;
+    const aero::VortexModel m(p, test::vdart3_op(40));
+    const std::vector<double>& s = m.node_arc_lengths();
+    const double L = p.path->length();
+    ASSERT_EQ(s.size(), 13u);
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      EXPECT_NEAR(s[k], 0.5 * L * (1.0 - std::cos(core::pi * static_cast<double>(k) / 12.0)),
+                  1e-14 * L)
+          << "node " << k;
+    }
+    EXPECT_EQ(s.back(), L);  // cos(pi) is -1 exactly: the last node is the blade's end
+  }
+  for (int ne : {6, 12}) {
+    const double uni = wing_slope(ne, aero::ElementSpacing::kUniform);
+    const double cosine = wing_slope(ne, aero::ElementSpacing::kCosine);
+    std::cout << "[ wing AR 8 ] " << ne << " elements: lift slope uniform " << uni << ", cosine "
+              << cosine << " /rad (lifting line " << ll << ")\n";
+    // the errors differ by 0.05 /rad at both sizes (1 %): a spacing that does nothing fails
+    EXPECT_LT(cosine - ll, uni - ll - 0.02) << ne << " elements";
+    EXPECT_GT(cosine, ll) << ne << " elements";  // from above, like the uniform lattice
+  }
 }

@@ -305,7 +305,7 @@ TEST(Config, RotorKeysAndTheirDefaults) {
 TEST(Config, BladeAttachmentAndLossesAreReadInSiAndValidated) {
   const std::string aero = std::string(kGood) +
                            "aero:\n  airfoil: x.dat\n  mount_x_over_c: 0.4\n"
-                           "  flow_curvature: migliore\n"
+                           "  flow_curvature: migliore\n  element_spacing: cosine\n"
                            "  pitch_along_span: {s_over_length: [0, 1], pitch_deg: [1, 3]}\n"
                            "  losses:\n"
                            "    struts: [{z_m: 3, r_inner_m: 0.2, r_outer_m: 5, chord_m: 0.2, "
@@ -316,6 +316,7 @@ TEST(Config, BladeAttachmentAndLossesAreReadInSiAndValidated) {
   const aero::AeroParams& p = c.aero.params;
   EXPECT_EQ(p.mount_x_over_c, 0.4);
   EXPECT_EQ(p.flow_curvature, aero::FlowCurvature::kMigliore);
+  EXPECT_EQ(p.element_spacing, aero::ElementSpacing::kCosine);
   ASSERT_EQ(p.pitch_along_span.size(), 2u);
   EXPECT_DOUBLE_EQ(p.pitch_along_span[1], core::deg_to_rad(3.0));
   ASSERT_EQ(c.aero.losses.struts.size(), 1u);
@@ -328,10 +329,12 @@ TEST(Config, BladeAttachmentAndLossesAreReadInSiAndValidated) {
       io::load_case_from_string(std::string(kGood) + "aero: {airfoil: x.dat}\n", "case.yaml");
   EXPECT_EQ(d.aero.params.mount_x_over_c, 0.25);
   EXPECT_EQ(d.aero.params.flow_curvature, aero::FlowCurvature::kNone);
+  EXPECT_EQ(d.aero.params.element_spacing, aero::ElementSpacing::kUniform);
   EXPECT_FALSE(d.aero.losses.any());
   const std::string base = std::string(kGood) + "aero:\n  airfoil: x.dat\n";
   expect_error(base + "  mount_x_over_c: 1.5\n", {"aero.mount_x_over_c", "1.5", "0 to 1"});
   expect_error(base + "  flow_curvature: yes\n", {"aero.flow_curvature", "migliore"});
+  expect_error(base + "  element_spacing: sine\n", {"aero.element_spacing", "sine", "cosine"});
   expect_error(base + "  pitch_along_span: {s_over_length: [0, 1], pitch_deg: [1]}\n",
                {"aero.pitch_along_span.pitch_deg", "one pitch per station"});
   expect_error(base + "  pitch_along_span: {s_over_length: [0.5, 0.2], pitch_deg: [1, 2]}\n",

@@ -92,6 +92,8 @@ mk thickness 's|^aero:|aero:\n  thickness_over_chord: 1.5|'
 check thickness aero.thickness_over_chord -- "$cfgdir/.bad-thickness.yaml"
 mk flow_curvature 's|^aero:|aero:\n  flow_curvature: curved|'
 check flow_curvature aero.flow_curvature -- "$cfgdir/.bad-flow_curvature.yaml"
+mk spacing 's|^aero:|aero:\n  element_spacing: sine|'
+check spacing aero.element_spacing -- "$cfgdir/.bad-spacing.yaml"
 mk mount 's|^aero:|aero:\n  mount_x_over_c: -0.1|'
 check mount aero.mount_x_over_c -- "$cfgdir/.bad-mount.yaml"
 mk strut 's|^aero:|aero:\n  losses: {struts: [{z_m: 1, r_inner_m: 0, r_outer_m: 4, chord_m: 0.2, cd: -1}]}|'
