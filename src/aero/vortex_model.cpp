@@ -58,10 +58,10 @@ VortexModel::VortexModel(AeroParams params, OperatingPoint op, std::unique_ptr<F
   if (params_.core_radius <= 0.0) params_.core_radius = 0.05 * params_.chord;
   const double L = params_.path->length();
   for (int k = 0; k <= params_.elements; ++k) {
-    const double f = static_cast<double>(k) / params_.elements;
+    // uniform: L k / NE, as before the option (bit for bit: the regression reference)
     s_node_.push_back(params_.element_spacing == ElementSpacing::kCosine
-                          ? 0.5 * L * (1.0 - std::cos(core::pi * f))
-                          : L * f);
+                          ? 0.5 * L * (1.0 - std::cos(core::pi * k / params_.elements))
+                          : L * k / params_.elements);
   }
   state_.blades.resize(static_cast<std::size_t>(params_.blades));
   for (int b = 0; b < params_.blades; ++b) {

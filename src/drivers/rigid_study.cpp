@@ -62,7 +62,11 @@ RigidRun run_rigid(const RigidSettings& s, const core::OperatingPoint& op, io::S
     double bd = 1e300;
     const auto ne = static_cast<std::size_t>(s.params.elements);
     for (std::size_t e = 0; e < ne; ++e) {
-      const double mid = 0.5 * (sn[e] + sn[e + 1]);
+      // uniform: (e + 1/2) L / NE, as before the option (a station on an element boundary is a
+      // tie, and the round-off of the other sum would pick the other element)
+      const double mid = s.params.element_spacing == aero::ElementSpacing::kUniform
+                             ? (static_cast<double>(e) + 0.5) * L / static_cast<double>(ne)
+                             : 0.5 * (sn[e] + sn[e + 1]);
       if (std::abs(mid - sv) < bd) {
         bd = std::abs(mid - sv);
         best = e;
