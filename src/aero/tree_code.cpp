@@ -19,6 +19,14 @@ namespace {
 
 using clock_type = std::chrono::steady_clock;
 
+/// Distance from point (x, y, z) to the box [lo, hi] (0 inside) [m].
+double box_distance(const double lo[3], const double hi[3], double x, double y, double z) {
+  const double ex = std::max({lo[0] - x, 0.0, x - hi[0]});
+  const double ey = std::max({lo[1] - y, 0.0, y - hi[1]});
+  const double ez = std::max({lo[2] - z, 0.0, z - hi[2]});
+  return std::sqrt(ex * ex + ey * ey + ez * ez);
+}
+
 double seconds_since(clock_type::time_point t0) {
   return std::chrono::duration<double>(clock_type::now() - t0).count();
 }
@@ -512,10 +520,7 @@ void TreeSum::make_lists(const double lo[3], const double hi[3],
     const std::size_t k = stack.back();
     stack.pop_back();
     const Node& nd = nodes_[k];
-    const double ex = std::max({lo[0] - nd.cx, 0.0, nd.cx - hi[0]});
-    const double ey = std::max({lo[1] - nd.cy, 0.0, nd.cy - hi[1]});
-    const double ez = std::max({lo[2] - nd.cz, 0.0, nd.cz - hi[2]});
-    const double dist = std::sqrt(ex * ex + ey * ey + ez * ez);
+    const double dist = box_distance(lo, hi, nd.cx, nd.cy, nd.cz);
     if (nd.radius + opt_.core_factor * nd.rc_max < opt_.theta * dist) {
       l.far.push_back(k);
     } else if (nd.children == 0) {
@@ -543,10 +548,7 @@ void TreeSum::make_local_lists(const double Y[3], double r_t, const double lo[3]
     const Node& nd = nodes_[k];
     const double dc = std::sqrt((Y[0] - nd.cx) * (Y[0] - nd.cx) + (Y[1] - nd.cy) * (Y[1] - nd.cy) +
                                 (Y[2] - nd.cz) * (Y[2] - nd.cz));
-    const double ex = std::max({lo[0] - nd.cx, 0.0, nd.cx - hi[0]});
-    const double ey = std::max({lo[1] - nd.cy, 0.0, nd.cy - hi[1]});
-    const double ez = std::max({lo[2] - nd.cz, 0.0, nd.cz - hi[2]});
-    const double dist = std::sqrt(ex * ex + ey * ey + ez * ez);
+    const double dist = box_distance(lo, hi, nd.cx, nd.cy, nd.cz);
     const double rr = nd.radius + opt_.core_factor * nd.rc_max;
     if (rr + r_t < opt_.theta * dc) {
       l.far.push_back(k);  // into the local expansion
