@@ -12,6 +12,8 @@
 # "12-variable search").
 #   Run:    vawt-optimize configs/optimize-17m-stations-speed.yaml --out out/optimize-17m-speed --plot
 #   Then:   vawt-modal out/optimize-17m-speed/best.yaml --out out/best-modal --plot
+#   Expect: 60 evaluations, best blade 245.78 kg at 40 rpm (the speed's lower bound: mass is
+#           the only objective), min margin 5.000 %
 name: optimize-17m-stations-speed
 rotor:
   blades: 2

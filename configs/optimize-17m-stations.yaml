@@ -11,6 +11,7 @@
 #   Run:    vawt-optimize configs/optimize-17m-stations.yaml --out out/optimize-17m-stations --plot
 #   More:   vawt-optimize configs/optimize-17m-stations.yaml --out DIR --max-evals 400
 #   Then:   vawt-modal out/optimize-17m-stations/best.yaml --out out/best-modal --plot
+#   Expect: 60 evaluations, best blade 270.85 kg, min margin 5.000 % (225.37 kg with 200)
 name: optimize-17m-stations
 rotor:
   blades: 2

@@ -7,6 +7,8 @@
 #   Run:    vawt-optimize configs/optimize-17m.yaml --out out/optimize-17m --plot
 #   Verify: vawt-optimize configs/optimize-17m.yaml --out out/optimize-17m --verify
 #   Then:   vawt-modal out/optimize-17m/best.yaml --out out/best-modal --plot
+#   Expect: 426 evaluations (DIRECT-L + COBYLA, converged), best blade 355.08 kg (both walls at
+#           their 3 mm bound), min margin 5.000 %
 name: optimize-17m
 rotor:
   blades: 2

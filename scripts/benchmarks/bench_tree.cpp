@@ -64,7 +64,6 @@ int main(int argc, char** argv) {
     io::Case c = io::load_case(std::string(VAWT_SOURCE_DIR) + "/configs/sandia-17m.yaml");
     c.transient.steps_per_rev = 40;
     c.aero.params.elements = 23;
-    c.aero.params.wake_sum = aero::WakeSum::kDirect;
     const drivers::RigidSettings s = drivers::rigid_settings(c);
     aero::AeroParams p = s.params;
     aero::VortexModel m(p, io::operating_point(c, c.wind_speeds.front()),

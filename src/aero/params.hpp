@@ -125,9 +125,8 @@ struct AeroParams {
   /// Dynamic stall of the sections (aero/dynamic_stall.hpp); model kNone: the static table.
   DynamicStallParams dynamic_stall;
   int threads = 0;  ///< OpenMP threads (0: default) [-]
-  /// The older wake's velocity sum. Direct by default: the tree is 2.2x faster on the 17-m
-  /// reference run (CP within 0.12 %), short of the 7.5x asked, and VDART3's CP drifts to 0.53 %
-  /// by the 10th revolution (BENCHMARKS.md).
+  /// The older wake's velocity sum. Direct by default: the tree takes 3.95x less CPU time on
+  /// the 17-m reference run (CP within 0.14 %), short of the 7.5x asked (BENCHMARKS.md).
   WakeSum wake_sum = WakeSum::kDirect;
   double wake_theta = 0.5;  ///< the tree's opening angle theta (0: exact) [-]
   /// Wake rows wholly beyond this many rotor diameters (2 max r) downstream of the axis are

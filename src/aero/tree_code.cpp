@@ -621,8 +621,6 @@ double TreeSum::add_velocities(const double* x, const double* y, const double* z
     std::vector<Lists> cl(static_cast<std::size_t>(levels) + 1);
     GroupBuffers buf;
     const double* gathered[8];
-    // A group: its lists from the cells `start`, near and far summed per target, then the local
-    // expansion L about Y (when `local`) evaluated at its targets.
     // the cells `cells` into the far buffer from position at on (field k at f + k cap)
     auto fill_far = [&](const std::vector<std::size_t>& cells, std::size_t at) {
       double* f = buf.far.data();

@@ -593,13 +593,18 @@ double axial_stress(const section::SectionProperties& p, double tau, double M1, 
 
 namespace vawt::beam {
 
+bool same_stations(const section::SectionTable& a, const section::SectionTable& b) {
+  if (a.stations().size() != b.stations().size()) return false;
+  for (std::size_t i = 0; i < a.stations().size(); ++i) {
+    if (a.stations()[i].s_over_l != b.stations()[i].s_over_l) return false;
+  }
+  return true;
+}
+
 ModelDerivative section_derivative(const BeamModel& model, const section::SectionTable& dsections) {
   const auto& st = model.sections.stations();
   const auto& dst = dsections.stations();
-  bool same = st.size() == dst.size();
-  for (std::size_t i = 0; same && i < st.size(); ++i)
-    same = st[i].s_over_l == dst[i].s_over_l;
-  if (!same) {
+  if (!same_stations(model.sections, dsections)) {
     throw InputError("section derivative", std::to_string(dst.size()) + " stations",
                      "the model's " + std::to_string(st.size()) + " stations at the same s/l");
   }
@@ -619,7 +624,14 @@ ModelDerivative section_derivative(const BeamModel& model, const section::Sectio
   d.tau0_g = Eigen::VectorXd::Zero(n + 1);
   const Eigen::Index nF = model.nF();
   const Eigen::Index nD = model.nD();
-  const bool closed = model.tension_used == TensionModel::kClosedForm;
+  // auto picked the closed form for a uniform mass; a derivative that is not uniform along the
+  // blade makes every neighbouring model non-uniform, so they (and the derivative) take the
+  // static tension
+  bool uniform_dmass = true;
+  for (const auto& ds : dst)
+    uniform_dmass = uniform_dmass && ds.props.mass == dst.front().props.mass;
+  const bool closed = model.tension_used == TensionModel::kClosedForm &&
+                      (model.options.tension == TensionModel::kClosedForm || uniform_dmass);
   const bool gravity = model.options.gravity > 0.0;
   if (closed || gravity) {
     for (int i = 0; i <= n && closed; ++i) {
@@ -665,14 +677,11 @@ section::SectionTable difference_of_sections(
   }
   using P = section::SectionProperties;
   for (std::size_t t = 0; t < tables.size(); ++t) {
-    const auto& in = tables[t]->stations();
-    if (in.size() != out.size()) {
-      throw NumericalError(what + ": the perturbed sections have another station count");
+    if (!same_stations(*tables[t], *tables.front())) {
+      throw NumericalError(what + ": the perturbed sections' stations moved or changed in number");
     }
+    const auto& in = tables[t]->stations();
     for (std::size_t i = 0; i < out.size(); ++i) {
-      if (in[i].s_over_l != out[i].s_over_l) {
-        throw NumericalError(what + ": a perturbed station moved along the blade");
-      }
       for (double P::*f : {&P::EA, &P::EI_flat, &P::EI_edge, &P::GJ, &P::GA_flat, &P::GA_edge,
                            &P::mass, &P::x_alpha, &P::x_n, &P::r_alpha, &P::lambda, &P::d0,
                            &P::chord, &P::youngs_modulus, &P::x_te}) {

@@ -48,6 +48,11 @@ struct ModelDerivative {
   double blade_mass = 0.0;             ///< [kg per unit of p]
 };
 
+/// Whether two section tables have their stations at the same positions s/l (the same count):
+/// the condition for section_derivative and difference_of_sections. A key that moves a station
+/// (section.stations[i].s_over_length, .z_m) fails it: differentiate rebuilt matrices there.
+bool same_stations(const section::SectionTable& a, const section::SectionTable& b);
+
 /// The derivatives for the stations' derivatives `dsections` (see the file comment). Throws
 /// core::InputError if dsections' stations are not at the model's station positions.
 ModelDerivative section_derivative(const BeamModel& model, const section::SectionTable& dsections);

@@ -93,22 +93,23 @@ SystemDerivative system_derivative(const io::Case& c, const io::Overrides& o, co
   const double h = out.step;
   if (!difference_of_matrices && !rotor && key.rfind(kSectionPrefix, 0) == 0) {
     // exact matrices and prestress (beam/model_derivative.hpp) of the difference of the section
-    // constants alone
-    section::SectionTable dt;
-    if (relative) {
-      out.method = "analytic_of_central_difference_of_sections";
-      const section::SectionTable plus = sections_at(out.value + h);
-      const section::SectionTable minus = sections_at(out.value - h);
-      dt = beam::difference_of_sections({0.5 / h, -0.5 / h}, {&plus, &minus}, what);
-    } else {
-      out.method = "analytic_of_forward_difference_of_sections";
-      const section::SectionTable at1 = sections_at(h);
-      const section::SectionTable at2 = sections_at(2.0 * h);
-      dt = beam::difference_of_sections({-1.5 / h, 2.0 / h, -0.5 / h},
-                                        {&s.model.sections, &at1, &at2}, what);
+    // constants alone; a key that moves a station (stations[i].s_over_length, .z_m) moves the
+    // sections along the blade: the rebuilt matrices below
+    const section::SectionTable a = sections_at(relative ? out.value + h : h);
+    const section::SectionTable b = sections_at(relative ? out.value - h : 2.0 * h);
+    if (beam::same_stations(a, s.model.sections) && beam::same_stations(b, s.model.sections)) {
+      section::SectionTable dt;
+      if (relative) {
+        out.method = "analytic_of_central_difference_of_sections";
+        dt = beam::difference_of_sections({0.5 / h, -0.5 / h}, {&a, &b}, what);
+      } else {
+        out.method = "analytic_of_forward_difference_of_sections";
+        dt = beam::difference_of_sections({-1.5 / h, 2.0 / h, -0.5 / h},
+                                          {&s.model.sections, &a, &b}, what);
+      }
+      out.system = beam::derivative_system(s.model, beam::section_derivative(s.model, dt));
+      return out;
     }
-    out.system = beam::derivative_system(s.model, beam::section_derivative(s.model, dt));
-    return out;
   }
   const beam::MixedSystem base = rotor ? s.rotor->system : beam::full_system(s.model);
   if (relative) {

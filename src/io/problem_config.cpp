@@ -544,6 +544,18 @@ std::string exact(double v) {
   return os.str();
 }
 
+/// mlsl's sample takes at most optimize::kMlslMostVariables variables: an InputError naming
+/// `where` (the key or flag) and `value` otherwise.
+void check_mlsl_size(const std::string& where, const std::string& value,
+                     const optimize::ProblemSettings& p) {
+  if (p.search.global == "mlsl" && p.variables.size() > optimize::kMlslMostVariables) {
+    throw InputError(where, value,
+                     "a global stage other than mlsl for " + std::to_string(p.variables.size()) +
+                         " design variables (mlsl's low-discrepancy sample takes at most " +
+                         std::to_string(optimize::kMlslMostVariables) + "; multistart any number)");
+  }
+}
+
 }  // namespace
 
 void apply_overrides(ProblemConfig& pc, const Overrides& o) {
@@ -577,6 +589,7 @@ void apply_overrides(ProblemConfig& pc, const Overrides& o) {
     }
     s.global = g;
     s.local = l;
+    check_mlsl_size("--algorithm", o.algorithm, pc.settings);
   }
   if (o.max_evals) {
     if (*o.max_evals < 1)
@@ -801,6 +814,7 @@ ProblemConfig load_problem(const std::string& config_path, const LoadOptions& op
     s->expect_keys({"global", "local", "max_evals", "global_share", "seed", "xtol"});
     p.search.global = s->choice_or("global", p.search.global,
                                    {"direct-l", "isres", "crs2", "multistart", "mlsl", "none"});
+    check_mlsl_size(where("search.global"), p.search.global, p);
     p.search.local = s->choice_or("local", p.search.local,
                                   {"cobyla", "bobyqa", "slsqp", "mma", "ccsaq", "none"});
     p.search.max_evals =

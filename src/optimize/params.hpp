@@ -85,6 +85,10 @@ inline bool gradient_local(const std::string& local) {
   return local == "slsqp" || local == "mma" || local == "ccsaq";
 }
 
+/// The most design variables mlsl's low-discrepancy sample takes (one prime base per dimension;
+/// optimize/search.hpp, low_discrepancy_points) [-].
+inline constexpr std::size_t kMlslMostVariables = 26;
+
 /// Why a gradient method is refused with rotor.tower (the InputError's "expected").
 inline const char* kNoGradientsWithTower =
     "a derivative-free local method (cobyla, bobyqa or none) with rotor.tower: the gradients are "

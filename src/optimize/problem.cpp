@@ -241,14 +241,6 @@ double root_stress(const beam::BeamModel& model, double omega, const beam::Stiff
 }
 
 /// True if the tables have their stations at the same positions.
-bool same_stations(const section::SectionTable& a, const section::SectionTable& b) {
-  if (a.stations().size() != b.stations().size()) return false;
-  for (std::size_t i = 0; i < a.stations().size(); ++i) {
-    if (a.stations()[i].s_over_l != b.stations()[i].s_over_l) return false;
-  }
-  return true;
-}
-
 /// d omega / dx_i [rad/s per unit] of the solve's modes at rotor speed omega, one vector per mode,
 /// from the system at x and the systems' derivatives dsys[i].
 /// With domega_dx (the speed's own derivatives d Omega / dx_i [rad/s per unit], empty or all
@@ -360,7 +352,7 @@ Evaluation Problem::evaluate(const std::vector<double>& x, int combination, bool
               section::build_sections(design(xp, combination).sections, *path);
           const section::SectionTable tm =
               section::build_sections(design(xm, combination).sections, *path);
-          if (same_stations(tp, model.sections) && same_stations(tm, model.sections)) {
+          if (beam::same_stations(tp, model.sections) && beam::same_stations(tm, model.sections)) {
             const section::SectionTable dt =
                 beam::difference_of_sections({w, -w}, {&tp, &tm}, what);
             const beam::ModelDerivative dd = beam::section_derivative(model, dt);

@@ -268,6 +268,7 @@ std::vector<std::vector<double>> low_discrepancy_points(std::size_t n, int count
   static const int kPrimes[] = {2,  3,  5,  7,  11, 13, 17, 19, 23, 29, 31, 37, 41,
                                 43, 47, 53, 59, 61, 67, 71, 73, 79, 83, 89, 97, 101};
   constexpr std::size_t kMost = sizeof(kPrimes) / sizeof(kPrimes[0]);
+  static_assert(kMost == kMlslMostVariables, "one prime base per design variable");
   if (n > kMost) {
     throw std::invalid_argument("low_discrepancy_points: at most " + std::to_string(kMost) +
                                 " dimensions");

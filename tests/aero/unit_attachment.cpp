@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "aero/element.hpp"
@@ -272,7 +273,12 @@ TEST(ColumnShadow, DeficitIntegratedAcrossTheFarWakeIsTheDragsMomentumDeficit) {
     double sum = 0.0;
     for (int k = 0; k < n; ++k)
       sum += aero::column_shadow(c, c.cd, {x, 5.0, -half_width + (k + 0.5) * h}) * h;
-    EXPECT_NEAR(sum / (0.5 * c.cd * c.diameter), 1.0, 2.0 / xb) << "xb " << xb;
+    // measured 0.065 / xb at each xb (the correction's coefficient; the midpoint rule's own
+    // error is below 1e-8 here): 0.1 / xb bounds it and holds its 1/xb decay
+    EXPECT_NEAR(sum / (0.5 * c.cd * c.diameter), 1.0, 0.1 / xb) << "xb " << xb;
+    std::printf("  xb %g: integral / (U CD D / 2) - 1 = %.3e, times xb %.3f\n", xb,
+                sum / (0.5 * c.cd * c.diameter) - 1.0,
+                (sum / (0.5 * c.cd * c.diameter) - 1.0) * xb);
   }
 }
 

@@ -410,7 +410,9 @@ TEST(Wake, CosineElementSpacingPutsTheNodesAtTheClosedFormAndHelpsACoarseWing) {
     const double cosine = wing_slope(ne, aero::ElementSpacing::kCosine);
     std::cout << "[ wing AR 8 ] " << ne << " elements: lift slope uniform " << uni << ", cosine "
               << cosine << " /rad (lifting line " << ll << ")\n";
-    // the errors differ by 0.05 /rad at both sizes (1 %): a spacing that does nothing fails
+    // the errors differ by 0.051 /rad at 6 elements and 0.037 at 12 (measured: 5.120 / 5.069 and
+    // 5.007 / 4.970 /rad, about 1 % of the slope); 0.02 asks for over half of the smaller gain,
+    // so a spacing that does nothing fails
     EXPECT_LT(cosine - ll, uni - ll - 0.02) << ne << " elements";
     EXPECT_GT(cosine, ll) << ne << " elements";  // from above, like the uniform lattice
   }

@@ -68,7 +68,9 @@ void check_field(const geometry::BladePathPtr& path,
     return beam::build_beam_model(path, section::SectionTable(st), o);
   };
   const beam::BeamModel plus = with(p + h), minus = with(p - h);
-  ASSERT_EQ(plus.tension_used, m.tension_used);
+  // the neighbours share a tension model (with auto, a non-uniform mass change of a uniform
+  // troposkien takes both to the static tension, and the derivative with them)
+  ASSERT_EQ(plus.tension_used, minus.tension_used);
   std::vector<section::SectionTable::Station> dst = stations;
   for (auto& s : dst) {
     s.props = section::SectionProperties{};
@@ -137,6 +139,21 @@ TEST(ModelDerivative, ClosedFormTensionOfAUniformTroposkien) {
   o.elements = 24;
   const auto path = geometry::make_troposkien_path(geometry::TroposkienSpec{8.4, 8.5});
   const std::vector<section::SectionTable::Station> stations = {{0.0, test::shell_17m()}};
+  ASSERT_EQ(beam::build_beam_model(path, section::SectionTable(stations), o).tension_used,
+            beam::TensionModel::kClosedForm);
+  for (const Named& f : kFields)
+    check_field(path, stations, o, 0, f);
+}
+
+TEST(ModelDerivative, OneStationOfAUniformTroposkienTakesTheStaticTension) {
+  // Two equal stations on an exact troposkien: auto picks the closed form, but a change of one
+  // station's mass makes the neighbouring models non-uniform (static tension); the derivative
+  // must be the static tension's, the one the models at p +- h have.
+  beam::BeamOptions o;
+  o.elements = 24;
+  const auto path = geometry::make_troposkien_path(geometry::TroposkienSpec{8.4, 8.5});
+  const std::vector<section::SectionTable::Station> stations = {{0.0, test::shell_17m()},
+                                                                {1.0, test::shell_17m()}};
   ASSERT_EQ(beam::build_beam_model(path, section::SectionTable(stations), o).tension_used,
             beam::TensionModel::kClosedForm);
   for (const Named& f : kFields)

@@ -114,6 +114,20 @@ TEST(Sensitivity17m, StationKeysAgainstWholeToolFiniteDifferences) {
        "section.stations[1].material.shear_modulus_pa"});
 }
 
+TEST(Sensitivity17m, AStationPositionKeyTakesTheRebuiltMatrices) {
+  // A key that moves a station along the blade has no derivative of the section constants at
+  // fixed stations (the analytic path's input): it must take the rebuilt matrices, not fail.
+  const std::string config = test::source_path("configs/optimize-17m-stations.yaml");
+  const io::Case c = prepared(io::load_case(config));
+  drivers::ModalStudy s;
+  s.model = drivers::blade_model(c);
+  s.operating = solve(c);
+  const drivers::SystemDerivative d =
+      drivers::system_derivative(c, reduced(), s, "section.stations[1].s_over_length");
+  EXPECT_EQ(d.method, "central_difference_of_matrices");
+  check_against_finite_differences(config, {"section.stations[1].s_over_length"});
+}
+
 TEST(Sensitivity17m, AnalyticMatricesAgainstTheDifferenceOfRebuiltMatrices) {
   // dQ/dp of the analytic path (exact matrices and prestress of the section constants'
   // difference) against the central difference of the assembled matrices of rebuilt models (the

@@ -29,6 +29,7 @@
 #include "drivers/optimize_study.hpp"
 #include "geometry/blade_path.hpp"
 #include "io/config.hpp"
+#include "io/problem_config.hpp"
 #include "modal/campbell.hpp"
 #include "modal/rotor_modes.hpp"
 #include "optimize/problem.hpp"
@@ -900,7 +901,21 @@ TEST(Gradients, RotorSpeedVariableMatchesCentralDifferencesOfTheEvaluation) {
   double largest = 0.0;
   for (const auto& row : e.dmargin_g)
     largest = std::max(largest, std::abs(row[12]));
-  EXPECT_GT(largest, 0.05);       // a 5 % margin, r ~ 1/Omega: d r / d rpm ~ 1 / 46.5 ~ 2 % per rpm
+  EXPECT_GT(largest, 0.05);  // a 5 % margin, r ~ 1/Omega: d r / d rpm ~ 1 / 46.5 ~ 2 % per rpm
+  // The speed's column on its own scale: expect_gradients_match's row scale is set by the walls'
+  // entries (per metre, about 1000x the speed's per rpm), which would let a wrong speed column
+  // pass. The same central difference and the same 2e-4 (its truncation at h = 1e-3 of the range),
+  // of the largest speed entry.
+  const double h = 1e-3 * (p.variables[12].upper - p.variables[12].lower);
+  std::vector<double> xp = x, xm = x;
+  xp[12] += h;
+  xm[12] -= h;
+  const optimize::Evaluation ep = p.evaluate(xp, 0), em = p.evaluate(xm, 0);
+  for (std::size_t k = 0; k < e.margin_g.size(); ++k) {
+    EXPECT_NEAR(e.dmargin_g[k][12], (ep.margin_g[k] - em.margin_g[k]) / (2 * h),
+                2e-4 * largest + 1e-9)
+        << "margin pair " << k << ", d / d rpm";
+  }
   EXPECT_EQ(e.dscaled[12], 0.0);  // the mass does not depend on the speed
   p.constraints.overspeed_rpm = 40.0;
   const optimize::Evaluation e2 = p.evaluate(x, 0, true);
@@ -1067,4 +1082,25 @@ TEST(Binding, StationKeysOfStepsIndicesAndAliases) {
   EXPECT_NE(message("uniform", stepped_yaml(own_below, "    section.chord_m: [0.3, 0.7]\n"))
                 .find("optimize.variables.section.chord_m"),
             std::string::npos);
+}
+
+// mlsl's low-discrepancy sample has one prime base per variable (optimize::kMlslMostVariables):
+// more variables are refused when the search is read, naming the flag, not by the sampler later.
+TEST(Mlsl, MoreVariablesThanTheSampleTakesAreAnInputError) {
+  io::ProblemConfig pc = io::load_problem(test::source_path("configs/optimize-17m.yaml"));
+  ASSERT_LT(pc.settings.variables.size(), optimize::kMlslMostVariables);
+  io::Overrides o;
+  o.algorithm = "mlsl+slsqp";
+  io::apply_overrides(pc, o);  // 4 variables: accepted
+  EXPECT_EQ(pc.settings.search.global, "mlsl");
+  while (pc.settings.variables.size() <= optimize::kMlslMostVariables)
+    pc.settings.variables.push_back(pc.settings.variables.front());
+  try {
+    io::apply_overrides(pc, o);
+    ADD_FAILURE() << "accepted mlsl with " << pc.settings.variables.size() << " variables";
+  } catch (const core::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("--algorithm"), std::string::npos) << m;
+    EXPECT_NE(m.find("27 design variables"), std::string::npos) << m;
+  }
 }

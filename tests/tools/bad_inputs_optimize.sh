@@ -87,7 +87,7 @@ mksp speed_band 's/band_percent: 4/band_rpm: [48, 52]/'
 check speed_band "optimize.constraints.band_rpm: got '48, 52', expected constraints.band_percent" \
   -- "$work/bad-speed_band.yaml"
 mksp speed_bound 's/rotor.rotor_speed_rpm: \[40, 60\]/rotor.rotor_speed_rpm: [0, 60]/'
-check speed_bound optimize.variables.rotor.rotor_speed_rpm -- "$work/bad-speed_bound.yaml"
+check speed_bound "optimize.variables.rotor.rotor_speed_rpm: got '[0, 60]', expected bounds of a rotor speed above 0 rpm" -- "$work/bad-speed_bound.yaml"
 check mlsl_local "multistart, mlsl and LOCAL" -- "$good" --algorithm mlsl+lbfgs
 mkdir -p "$work/dir.yaml"
 check dir_config "a directory" -- "$work/dir.yaml"
