@@ -27,6 +27,23 @@ double box_distance(const double lo[3], const double hi[3], double x, double y, 
   return std::sqrt(ex * ex + ey * ey + ez * ez);
 }
 
+/// The bounding box [lo, hi] of the targets order[i0..i1) [m].
+void target_box(const std::vector<std::size_t>& order, const double* x, const double* y,
+                const double* z, std::size_t i0, std::size_t i1, double lo[3], double hi[3]) {
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = 1e300;
+    hi[a] = -1e300;
+  }
+  for (std::size_t t = i0; t < i1; ++t) {
+    const std::size_t i = order[t];
+    const double p[3] = {x[i], y[i], z[i]};
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], p[a]);
+      hi[a] = std::max(hi[a], p[a]);
+    }
+  }
+}
+
 double seconds_since(clock_type::time_point t0) {
   return std::chrono::duration<double>(clock_type::now() - t0).count();
 }
@@ -262,25 +279,21 @@ struct GroupBuffers {
   std::size_t cap = 0, nf = 0;  ///< far cells: capacity per field, count
 };
 
-/// The targets idx[0..nt) of one group: the segments [runs[2r], runs[2r + 1]) of `near` (ax, ay,
-/// az, dx, dy, dz, g, rcl in tree order), r < nr, directly, then the nf cells of the far buffer f
-/// (field k at f + k cap) by their expansions, added to u. Compiled for AVX-512 and AVX2 besides
-/// the baseline (as the direct sum).
+/// The targets idx[0..nt) of one group: the m segments of `near` (ax, ay, az, dx, dy, dz, g, rcl)
+/// directly, then the nf cells of the far buffer f (field k at f + k cap) by their expansions,
+/// added to u. Compiled for AVX-512 and AVX2 besides the baseline (as the direct sum).
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
-void eval_group(const double* const* near, const std::size_t* runs, std::size_t nr,
-                const double* f, std::size_t cap, std::size_t nf, int order, const std::size_t* idx,
-                std::size_t nt, const double* x, const double* y, const double* z, double* u) {
+void eval_group(const double* const* near, std::size_t m, const double* f, std::size_t cap,
+                std::size_t nf, int order, const std::size_t* idx, std::size_t nt, const double* x,
+                const double* y, const double* z, double* u) {
   for (std::size_t t = 0; t < nt; ++t) {
     const std::size_t i = idx[t];
     const double px = x[i], py = y[i], pz = z[i];
     double ux = 0.0, uy = 0.0, uz = 0.0;
-    for (std::size_t r = 0; r < nr; ++r) {
-      const std::size_t b = runs[2 * r], m = runs[2 * r + 1] - b;
-      detail::sum_at(px, py, pz, m, near[0] + b, near[1] + b, near[2] + b, near[3] + b, near[4] + b,
-                     near[5] + b, near[6] + b, near[7] + b, ux, uy, uz);
-    }
+    detail::sum_at(px, py, pz, m, near[0], near[1], near[2], near[3], near[4], near[5], near[6],
+                   near[7], ux, uy, uz);
     if (nf > 0) {
       if (order == 0) {
         far_at<0>(px, py, pz, f, cap, nf, ux, uy, uz);
@@ -572,8 +585,7 @@ double TreeSum::add_velocities(const double* x, const double* y, const double* z
     std::iota(all.begin(), all.end(), std::size_t{0});
     const double* near[8] = {ax_.data(), ay_.data(), az_.data(), dx_.data(),
                              dy_.data(), dz_.data(), g_.data(),  rcl_.data()};
-    const std::size_t run[2] = {0, n_};
-    eval_group(near, run, 1, nullptr, 0, 0, opt_.order, all.data(), n, x, y, z, u.data());
+    eval_group(near, n_, nullptr, 0, 0, opt_.order, all.data(), n, x, y, z, u.data());
     const double pairs = static_cast<double>(n) * static_cast<double>(n_);
     stats_.pairs += pairs;
     stats_.sum_seconds += seconds_since(t0);
@@ -599,18 +611,7 @@ double TreeSum::add_velocities(const double* x, const double* y, const double* z
   const double* src[8] = {ax_.data(), ay_.data(), az_.data(), dx_.data(),
                           dy_.data(), dz_.data(), g_.data(),  rcl_.data()};
   auto box_of = [&](std::size_t i0, std::size_t i1, double lo[3], double hi[3]) {
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = 1e300;
-      hi[a] = -1e300;
-    }
-    for (std::size_t t = i0; t < i1; ++t) {
-      const std::size_t i = order[t];
-      const double p[3] = {x[i], y[i], z[i]};
-      for (int a = 0; a < 3; ++a) {
-        lo[a] = std::min(lo[a], p[a]);
-        hi[a] = std::max(hi[a], p[a]);
-      }
-    }
+    target_box(order, x, y, z, i0, i1, lo, hi);
   };
 #ifdef VAWT_HAVE_OPENMP
   const int nt = threads > 0 ? threads : omp_get_max_threads();
@@ -674,9 +675,8 @@ double TreeSum::add_velocities(const double* x, const double* y, const double* z
           }
           gathered[q] = dst.data();
         }
-        const std::size_t run[2] = {0, m};
-        eval_group(gathered, run, 1, buf.far.data(), buf.cap, nf + ne, opt_.order,
-                   order.data() + j0, j1 - j0, x, y, z, out);
+        eval_group(gathered, m, buf.far.data(), buf.cap, nf + ne, opt_.order, order.data() + j0,
+                   j1 - j0, x, y, z, out);
         pairs += static_cast<double>(m) * static_cast<double>(j1 - j0);
         expansions += static_cast<double>((nf + ne) * (j1 - j0));
       }
@@ -768,17 +768,7 @@ std::vector<double> TreeSum::error_bound(const double* x, const double* y, const
   const std::size_t G = opt_.group_size;
   const std::size_t Gn = opt_.near_group > 0 ? std::min(opt_.near_group, G) : G;
   auto box_of = [&](std::size_t i0, std::size_t i1, double lo[3], double hi[3]) {
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = 1e300;
-      hi[a] = -1e300;
-    }
-    for (std::size_t t = i0; t < i1; ++t) {
-      const double q[3] = {x[order[t]], y[order[t]], z[order[t]]};
-      for (int a = 0; a < 3; ++a) {
-        lo[a] = std::min(lo[a], q[a]);
-        hi[a] = std::max(hi[a], q[a]);
-      }
-    }
+    target_box(order, x, y, z, i0, i1, lo, hi);
   };
   auto add = [&](std::size_t i, const std::vector<std::size_t>& cells) {
     for (std::size_t k : cells) {

@@ -633,12 +633,10 @@ ModelDerivative section_derivative(const BeamModel& model, const section::Sectio
   const bool closed = model.tension_used == TensionModel::kClosedForm &&
                       (model.options.tension == TensionModel::kClosedForm || uniform_dmass);
   const bool gravity = model.options.gravity > 0.0;
-  if (closed || gravity) {
-    for (int i = 0; i <= n && closed; ++i) {
-      const double s = model.s_node[static_cast<std::size_t>(i)];
-      const double dmass = dsections.at(s / model.length()).mass;
-      d.tau0_node1(i) = model.tau0_node1(i) * dmass / model.section_at(s).mass;
-    }
+  for (int i = 0; i <= n && closed; ++i) {
+    const double s = model.s_node[static_cast<std::size_t>(i)];
+    const double dmass = dsections.at(s / model.length()).mass;
+    d.tau0_node1(i) = model.tau0_node1(i) * dmass / model.section_at(s).mass;
   }
   if (!closed || gravity) {
     // S0 [x] = [0; f]: the build's static solves (omega = 1 and 0 with no rotating term);

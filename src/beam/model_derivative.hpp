@@ -24,8 +24,10 @@
 ///   only with more parameters than modes times speeds (the 17-m runs: 1-12 keys, 10 modes).
 ///   The closed-form tension (a uniform exact troposkien) is proportional to the mass per
 ///   length: dtau0 = tau0 dmass / mass.
-/// The tension model chosen at build (BeamModel::tension_used) is kept: a derivative is taken
-/// along the model as built.
+/// The tension model is the one the neighbouring models p +- h have: the model's
+/// (BeamModel::tension_used), except that with `auto` a closed-form model whose mass derivative
+/// is not uniform along the blade (one station of several changed) takes the static tension, as
+/// every model near it is non-uniform.
 ///
 /// Usage:
 ///   vawt::beam::ModelDerivative d = vawt::beam::section_derivative(model, dtable);

@@ -240,7 +240,6 @@ double root_stress(const beam::BeamModel& model, double omega, const beam::Stiff
   return smax;
 }
 
-/// True if the tables have their stations at the same positions.
 /// d omega / dx_i [rad/s per unit] of the solve's modes at rotor speed omega, one vector per mode,
 /// from the system at x and the systems' derivatives dsys[i].
 /// With domega_dx (the speed's own derivatives d Omega / dx_i [rad/s per unit], empty or all

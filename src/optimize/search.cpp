@@ -186,27 +186,23 @@ std::vector<std::vector<double>> sample_points(std::size_t n, int count, unsigne
   return out;
 }
 
-/// The MLSL start order over the sample history[first, last): the samples with no better
+/// The MLSL start order of `order` (the samples, sorted best first): the samples with no better
 /// sample (better()) within `radius` of them in the scaled box, best first (Rinnooy Kan &
 /// Timmer's rule: one local run per cluster), then the others, best first (the budget left after
 /// the clusters' runs goes to them, as multistart's would).
 std::vector<std::size_t> mlsl_order(const Problem& p, const std::vector<Evaluation>& history,
-                                    std::size_t first, std::size_t last, double radius) {
-  std::vector<std::size_t> order;
-  for (std::size_t i = first; i < last; ++i)
-    order.push_back(i);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return better(history[a], history[b]); });
+                                    const std::vector<std::size_t>& order, double radius) {
+  std::vector<std::vector<double>> u;
+  for (std::size_t i : order)
+    u.push_back(to_scaled(p, history[i].x));
   std::vector<std::size_t> starts, rest;
   for (std::size_t k = 0; k < order.size(); ++k) {
-    const std::vector<double> uk = to_scaled(p, history[order[k]].x);
     bool covered = false;
     for (std::size_t j = 0; j < k && !covered; ++j) {  // the better samples
       if (!better(history[order[j]], history[order[k]])) continue;
-      const std::vector<double> uj = to_scaled(p, history[order[j]].x);
       double d2 = 0.0;
-      for (std::size_t i = 0; i < uk.size(); ++i)
-        d2 += (uk[i] - uj[i]) * (uk[i] - uj[i]);
+      for (std::size_t i = 0; i < u[k].size(); ++i)
+        d2 += (u[k][i] - u[j][i]) * (u[k][i] - u[j][i]);
       covered = d2 < radius * radius;
     }
     (covered ? rest : starts).push_back(order[k]);
@@ -363,15 +359,13 @@ SearchResult run_search(Problem& p, std::ostream* log, const std::atomic<bool>* 
       // from the best point of this combination (multistart: from each sample point in turn,
       // best first, while the budget lasts)
       std::vector<std::size_t> order;
+      for (std::size_t i = first; i < r.history.size(); ++i)
+        order.push_back(i);
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return better(r.history[a], r.history[b]);
+      });
       if (mlsl) {  // the samples: the start design and the global stage's points
-        order = mlsl_order(p, r.history, first, r.history.size(),
-                           mlsl_critical_distance(u.size(), used));
-      } else {
-        for (std::size_t i = first; i < r.history.size(); ++i)
-          order.push_back(i);
-        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-          return better(r.history[a], r.history[b]);
-        });
+        order = mlsl_order(p, r.history, order, mlsl_critical_distance(u.size(), used));
       }
       const std::size_t runs = multistart ? order.size() : 1;
       const bool native = p.search.local != "bobyqa";

@@ -132,32 +132,23 @@ TEST(ModelDerivative, EverySectionConstantAtEveryStationAgainstRebuiltModels) {
   }
 }
 
-TEST(ModelDerivative, ClosedFormTensionOfAUniformTroposkien) {
-  // One uniform station on an exact troposkien: the closed-form tension (proportional to the mass
-  // per length), and no gravity (KDDg = 0 on both sides).
+TEST(ModelDerivative, TensionOfAUniformTroposkien) {
+  // Equal stations on an exact troposkien: auto picks the closed-form tension (proportional to
+  // the mass per length), and no gravity (KDDg = 0 on both sides). With one station, every change
+  // keeps the mass uniform: the closed form's derivative. With two, a change of one station's
+  // makes the neighbouring models non-uniform (static tension): the derivative must be the
+  // static tension's, the one the models at p +- h have.
   beam::BeamOptions o;
   o.elements = 24;
   const auto path = geometry::make_troposkien_path(geometry::TroposkienSpec{8.4, 8.5});
-  const std::vector<section::SectionTable::Station> stations = {{0.0, test::shell_17m()}};
-  ASSERT_EQ(beam::build_beam_model(path, section::SectionTable(stations), o).tension_used,
-            beam::TensionModel::kClosedForm);
-  for (const Named& f : kFields)
-    check_field(path, stations, o, 0, f);
-}
-
-TEST(ModelDerivative, OneStationOfAUniformTroposkienTakesTheStaticTension) {
-  // Two equal stations on an exact troposkien: auto picks the closed form, but a change of one
-  // station's mass makes the neighbouring models non-uniform (static tension); the derivative
-  // must be the static tension's, the one the models at p +- h have.
-  beam::BeamOptions o;
-  o.elements = 24;
-  const auto path = geometry::make_troposkien_path(geometry::TroposkienSpec{8.4, 8.5});
-  const std::vector<section::SectionTable::Station> stations = {{0.0, test::shell_17m()},
-                                                                {1.0, test::shell_17m()}};
-  ASSERT_EQ(beam::build_beam_model(path, section::SectionTable(stations), o).tension_used,
-            beam::TensionModel::kClosedForm);
-  for (const Named& f : kFields)
-    check_field(path, stations, o, 0, f);
+  const std::vector<std::vector<section::SectionTable::Station>> cases = {
+      {{0.0, test::shell_17m()}}, {{0.0, test::shell_17m()}, {1.0, test::shell_17m()}}};
+  for (const auto& stations : cases) {
+    ASSERT_EQ(beam::build_beam_model(path, section::SectionTable(stations), o).tension_used,
+              beam::TensionModel::kClosedForm);
+    for (const Named& f : kFields)
+      check_field(path, stations, o, 0, f);
+  }
 }
 
 TEST(ModelDerivative, ThesisInertiaAndNoMassOffset) {
