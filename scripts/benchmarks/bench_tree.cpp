@@ -44,6 +44,10 @@ class Keeper final : public vawt::aero::FarField {
                         Eigen::Matrix3Xd& u, int threads) const override {
     return tree_.add_velocities(x, y, z, n, u, threads);
   }
+  double add_velocities_accurate(const double* x, const double* y, const double* z, std::size_t n,
+                                 Eigen::Matrix3Xd& u, int threads) const override {
+    return tree_.add_velocities_accurate(x, y, z, n, u, threads);
+  }
   std::size_t size() const override { return tree_.size(); }
   std::unique_ptr<vawt::aero::FarField> clone() const override {
     return std::make_unique<Keeper>(*this);

@@ -46,6 +46,14 @@ struct FarFieldStats {
   double pairs = 0.0;          ///< filament-point kernel evaluations [-]
   double expansions = 0.0;     ///< cell-expansion evaluations (tree code) [-]
   long builds = 0;             ///< build()/take() calls [-]
+  FarFieldStats& operator+=(const FarFieldStats& o) {
+    build_seconds += o.build_seconds;
+    sum_seconds += o.sum_seconds;
+    pairs += o.pairs;
+    expansions += o.expansions;
+    builds += o.builds;
+    return *this;
+  }
 };
 
 class FarField {
@@ -60,6 +68,13 @@ class FarField {
   /// per target) with `threads` OpenMP threads (0: default); returns the interactions evaluated.
   virtual double add_velocities(const double* x, const double* y, const double* z, std::size_t n,
                                 Eigen::Matrix3Xd& u, int threads) const = 0;
+  /// The same sum for the few targets whose velocities enter the model's results directly (the
+  /// blade's load points: VortexModel), which an approximation may sum more accurately than the
+  /// wake's nodes (TreeSum: at TreeOptions::theta_accurate). Default: add_velocities.
+  virtual double add_velocities_accurate(const double* x, const double* y, const double* z,
+                                         std::size_t n, Eigen::Matrix3Xd& u, int threads) const {
+    return add_velocities(x, y, z, n, u, threads);
+  }
   /// Filaments held.
   virtual std::size_t size() const = 0;
   /// A copy of this far field, filaments included (VortexModel is copyable).

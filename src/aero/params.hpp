@@ -129,6 +129,10 @@ struct AeroParams {
   /// the 17-m reference run (CP within 0.14 %), short of the 7.5x asked (BENCHMARKS.md).
   WakeSum wake_sum = WakeSum::kDirect;
   double wake_theta = 0.5;  ///< the tree's opening angle theta (0: exact) [-]
+  /// The tree's opening parameter at the blade's load points (FarField::add_velocities_accurate;
+  /// 0: the exact sum): about a hundred targets against the wake's thousands, and their
+  /// velocities enter the loads directly, the wake nodes' only through the wake's shape [-].
+  double wake_theta_loads = 0.3;
   /// Wake rows wholly beyond this many rotor diameters (2 max r) downstream of the axis are
   /// managed as far_wake says (0: the full wake is kept) [-].
   double far_wake_diameters = 0.0;

@@ -48,6 +48,9 @@ double seconds_since(clock_type::time_point t0) {
   return std::chrono::duration<double>(clock_type::now() - t0).count();
 }
 
+/// Segments from which the build uses OpenMP [-].
+constexpr std::size_t kParallelBuild = 8192;
+
 /// Target cells per target cell one level up (local expansions) [-].
 constexpr std::size_t kFanout = 4;
 
@@ -273,12 +276,6 @@ void expansion(const T& Rx, const T& Ry, const T& Rz, const double* m, T& vx, T&
 
 /// A group's near segments gathered into one contiguous range (as FilamentSet's arrays), and its
 /// far cells (kFarFields arrays of cap values): each target then runs one long SIMD loop over each.
-struct GroupBuffers {
-  std::vector<double> near[8];  ///< ax, ay, az, dx, dy, dz, g, rcl
-  std::vector<double> far;
-  std::size_t cap = 0, nf = 0;  ///< far cells: capacity per field, count
-};
-
 /// The targets idx[0..nt) of one group: the m segments of `near` (ax, ay, az, dx, dy, dz, g, rcl)
 /// directly, then the nf cells of the far buffer f (field k at f + k cap) by their expansions,
 /// added to u. Compiled for AVX-512 and AVX2 besides the baseline (as the direct sum).
@@ -309,9 +306,11 @@ void eval_group(const double* const* near, std::size_t m, const double* f, std::
   }
 }
 
-/// Target indices in Morton order of their positions (ties by index: deterministic).
-std::vector<std::size_t> morton_order(const double* x, const double* y, const double* z,
-                                      std::size_t n) {
+/// Target indices in Morton order of their positions (ties by index: deterministic) into out;
+/// key: a work buffer.
+void morton_order(const double* x, const double* y, const double* z, std::size_t n,
+                  std::vector<std::pair<std::uint64_t, std::size_t>>& key,
+                  std::vector<std::size_t>& out) {
   double lo[3] = {x[0], y[0], z[0]}, hi[3] = {x[0], y[0], z[0]};
   for (std::size_t i = 1; i < n; ++i) {
     const double p[3] = {x[i], y[i], z[i]};
@@ -322,7 +321,7 @@ std::vector<std::size_t> morton_order(const double* x, const double* y, const do
   }
   const double span = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-300});
   const double scale = 2097151.0 / span;
-  std::vector<std::pair<std::uint64_t, std::size_t>> key(n);
+  key.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double p[3] = {x[i], y[i], z[i]};
     std::uint64_t c[3];
@@ -333,10 +332,9 @@ std::vector<std::size_t> morton_order(const double* x, const double* y, const do
     key[i] = {spread3(c[0]) | spread3(c[1]) << 1 | spread3(c[2]) << 2, i};
   }
   std::sort(key.begin(), key.end());
-  std::vector<std::size_t> out(n);
+  out.resize(n);
   for (std::size_t i = 0; i < n; ++i)
     out[i] = key[i].second;
-  return out;
 }
 
 }  // namespace
@@ -353,38 +351,40 @@ void TreeSum::build(const FilamentSet& filaments) {
   ++stats_.builds;
   const FilamentView v = filaments.view();
   n_src_ = v.n;
+  const long ns = static_cast<long>(v.n);
+  // OpenMP in the build only for a wake's worth of segments: a small set (the near wake's) costs
+  // less than a parallel region's start, the more so on an oversubscribed machine.
+  const bool parallel = v.n >= kParallelBuild;
   // Long segments split into equal pieces of at most split x the median length (exact: the
   // regularized kernel is additive over the pieces of a straight segment, header comment).
+  Scratch& w = scratch_;
+  std::vector<double>& len = w.len;
+  len.resize(v.n);
+#ifdef VAWT_HAVE_OPENMP
+#pragma omp parallel for schedule(static) if (parallel)
+#endif
+  for (long jl = 0; jl < ns; ++jl) {
+    const auto j = static_cast<std::size_t>(jl);
+    len[j] = std::sqrt(v.dx[j] * v.dx[j] + v.dy[j] * v.dy[j] + v.dz[j] * v.dz[j]);
+  }
   double lmax = 0.0;
   if (opt_.split > 0.0 && v.n > 0) {
-    std::vector<double> len(v.n);
-    for (std::size_t j = 0; j < v.n; ++j)
-      len[j] = std::sqrt(v.dx[j] * v.dx[j] + v.dy[j] * v.dy[j] + v.dz[j] * v.dz[j]);
-    const auto mid = len.begin() + static_cast<std::ptrdiff_t>(v.n / 2);
-    std::nth_element(len.begin(), mid, len.end());
+    std::vector<double>& sorted = w.sorted;
+    sorted.assign(len.begin(), len.end());
+    const auto mid = sorted.begin() + static_cast<std::ptrdiff_t>(v.n / 2);
+    std::nth_element(sorted.begin(), mid, sorted.end());
     lmax = opt_.split * *mid;
   }
-  std::vector<double> P[8];
-  for (auto& q : P)
-    q.reserve(v.n);
+  // first[j]: segment j's first piece (a prefix sum of the piece counts)
+  std::vector<std::size_t>& first = w.first;
+  first.assign(v.n + 1, 0);
   for (std::size_t j = 0; j < v.n; ++j) {
-    const double l = std::sqrt(v.dx[j] * v.dx[j] + v.dy[j] * v.dy[j] + v.dz[j] * v.dz[j]);
-    const std::size_t k =
-        lmax > 0.0 && l > lmax ? static_cast<std::size_t>(std::ceil(l / lmax)) : 1;
-    const double f = 1.0 / static_cast<double>(k);
-    for (std::size_t i = 0; i < k; ++i) {
-      const double s0 = static_cast<double>(i) * f;
-      P[0].push_back(v.ax[j] + s0 * v.dx[j]);
-      P[1].push_back(v.ay[j] + s0 * v.dy[j]);
-      P[2].push_back(v.az[j] + s0 * v.dz[j]);
-      P[3].push_back(f * v.dx[j]);
-      P[4].push_back(f * v.dy[j]);
-      P[5].push_back(f * v.dz[j]);
-      P[6].push_back(v.g[j]);
-      P[7].push_back(v.rcl[j] * f * f);  // rc^2 |d / k|^2
-    }
+    const double l = len[j];
+    first[j + 1] =
+        first[j] +
+        (lmax > 0.0 && l > lmax ? static_cast<std::size_t>(std::ceil(l / lmax)) : std::size_t{1});
   }
-  n_ = P[0].size();
+  n_ = first[v.n];
   nodes_.clear();
   moments_.clear();
   for (auto* a : {&ax_, &ay_, &az_, &dx_, &dy_, &dz_, &g_, &rcl_})
@@ -393,69 +393,115 @@ void TreeSum::build(const FilamentSet& filaments) {
     stats_.build_seconds += seconds_since(t0);
     return;
   }
-  std::vector<double> c[3];
-  for (auto& ci : c)
-    ci.resize(n_);
+  std::vector<double>* P = w.piece;
+  for (int q = 0; q < 8; ++q)
+    P[q].resize(n_);
+  // items: the pieces' centres and indices in P, permuted into tree order by the octree below
+  std::vector<Item>& items = w.items;
+  std::vector<Item>& tmp = w.tmp;
+  items.resize(n_);
+  tmp.resize(n_);
+#ifdef VAWT_HAVE_OPENMP
+#pragma omp parallel for schedule(static) if (parallel)
+#endif
+  for (long jl = 0; jl < ns; ++jl) {
+    const auto j = static_cast<std::size_t>(jl);
+    const std::size_t k = first[j + 1] - first[j];
+    const double f = 1.0 / static_cast<double>(k);
+    for (std::size_t i = 0; i < k; ++i) {
+      const double s0 = static_cast<double>(i) * f;
+      const std::size_t q = first[j] + i;
+      P[0][q] = v.ax[j] + s0 * v.dx[j];
+      P[1][q] = v.ay[j] + s0 * v.dy[j];
+      P[2][q] = v.az[j] + s0 * v.dz[j];
+      P[3][q] = f * v.dx[j];
+      P[4][q] = f * v.dy[j];
+      P[5][q] = f * v.dz[j];
+      P[6][q] = v.g[j];
+      P[7][q] = v.rcl[j] * f * f;  // rc^2 |d / k|^2
+      items[q] = {{P[0][q] + 0.5 * P[3][q], P[1][q] + 0.5 * P[4][q], P[2][q] + 0.5 * P[5][q]}, q};
+    }
+  }
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-  for (std::size_t j = 0; j < n_; ++j) {
-    c[0][j] = P[0][j] + 0.5 * P[3][j];
-    c[1][j] = P[1][j] + 0.5 * P[4][j];
-    c[2][j] = P[2][j] + 0.5 * P[5][j];
+  for (const Item& it : items) {
     for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], c[a][j]);
-      hi[a] = std::max(hi[a], c[a][j]);
+      lo[a] = std::min(lo[a], it.c[a]);
+      hi[a] = std::max(hi[a], it.c[a]);
     }
   }
-  // Octree by breadth: a cell's children are appended together, so they are contiguous.
-  struct Cell {
-    double o[3];  // cube centre [m]
-    double h;     // half side [m]
-    int depth;
-  };
-  std::vector<std::size_t> idx(n_), tmp(n_);
-  std::iota(idx.begin(), idx.end(), std::size_t{0});
-  std::vector<Cell> cells;
+  // Octree by breadth, a level at a time: the level's cells are partitioned into octants in
+  // parallel (disjoint ranges), then their children appended in order, so that a cell's children
+  // are contiguous and the levels are contiguous ranges of nodes_.
+  std::vector<Cube>& cells = w.cubes;
+  cells.clear();
   const double h0 = 0.5 * std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-12}) * 1.0001;
-  cells.push_back({{0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2])}, h0, 0});
+  cells.push_back({{0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2])}, h0});
   nodes_.push_back(Node{0, 0, 0, 0, 0, 0, 0, n_, 0, 0});
-  for (std::size_t k = 0; k < nodes_.size(); ++k) {
-    const std::size_t b = nodes_[k].begin, e = nodes_[k].end;
-    const Cell cell = cells[k];
-    if (e - b <= opt_.leaf_size || cell.depth >= kMaxDepth) continue;
-    std::array<std::size_t, 9> start{};
-    auto octant = [&](std::size_t j) {
-      return (c[0][j] >= cell.o[0] ? 1 : 0) | (c[1][j] >= cell.o[1] ? 2 : 0) |
-             (c[2][j] >= cell.o[2] ? 4 : 0);
-    };
-    for (std::size_t i = b; i < e; ++i)
-      ++start[static_cast<std::size_t>(octant(idx[i])) + 1];
-    for (std::size_t q = 1; q < 9; ++q)
-      start[q] += start[q - 1];
-    std::array<std::size_t, 8> fill{};
-    for (std::size_t i = b; i < e; ++i) {
-      const auto q = static_cast<std::size_t>(octant(idx[i]));
-      tmp[b + start[q] + fill[q]++] = idx[i];
+  std::vector<std::size_t>& level_begin = w.level_begin;
+  level_begin.assign(1, 0);
+  std::vector<std::array<std::size_t, 9>>& starts = w.starts;
+  for (int depth = 0; depth < kMaxDepth; ++depth) {
+    const std::size_t l0 = level_begin.back(), l1 = nodes_.size();
+    if (l0 == l1) break;
+    const long nl = static_cast<long>(l1 - l0);
+    starts.assign(l1 - l0, std::array<std::size_t, 9>{});
+#ifdef VAWT_HAVE_OPENMP
+#pragma omp parallel for schedule(dynamic, 1) if (parallel && nl > 1)
+#endif
+    for (long ql = 0; ql < nl; ++ql) {
+      const std::size_t k = l0 + static_cast<std::size_t>(ql);
+      const std::size_t b = nodes_[k].begin, e = nodes_[k].end;
+      if (e - b <= opt_.leaf_size) continue;
+      const Cube cell = cells[k];
+      std::array<std::size_t, 9>& start = starts[static_cast<std::size_t>(ql)];
+      auto octant = [&](const Item& it) {
+        return static_cast<std::size_t>((it.c[0] >= cell.o[0] ? 1 : 0) |
+                                        (it.c[1] >= cell.o[1] ? 2 : 0) |
+                                        (it.c[2] >= cell.o[2] ? 4 : 0));
+      };
+      for (std::size_t i = b; i < e; ++i)
+        ++start[octant(items[i]) + 1];
+      for (std::size_t q = 1; q < 9; ++q)
+        start[q] += start[q - 1];
+      std::array<std::size_t, 8> fill{};
+      for (std::size_t i = b; i < e; ++i) {
+        const std::size_t q = octant(items[i]);
+        tmp[b + start[q] + fill[q]++] = items[i];
+      }
+      std::copy(tmp.begin() + static_cast<std::ptrdiff_t>(b),
+                tmp.begin() + static_cast<std::ptrdiff_t>(e),
+                items.begin() + static_cast<std::ptrdiff_t>(b));
     }
-    std::copy(tmp.begin() + static_cast<std::ptrdiff_t>(b),
-              tmp.begin() + static_cast<std::ptrdiff_t>(e),
-              idx.begin() + static_cast<std::ptrdiff_t>(b));
-    const std::size_t first = nodes_.size();
-    std::size_t count = 0;
-    for (std::size_t q = 0; q < 8; ++q) {
-      if (start[q + 1] == start[q]) continue;
-      const double hh = 0.5 * cell.h;
-      cells.push_back({{cell.o[0] + ((q & 1) ? hh : -hh), cell.o[1] + ((q & 2) ? hh : -hh),
-                        cell.o[2] + ((q & 4) ? hh : -hh)},
-                       hh,
-                       cell.depth + 1});
-      nodes_.push_back(Node{0, 0, 0, 0, 0, 0, b + start[q], b + start[q + 1], 0, 0});
-      ++count;
+    level_begin.push_back(l1);
+    if (depth + 1 == kMaxDepth) break;  // coincident centres: the deepest cells stay leaves
+    for (std::size_t k = l0; k < l1; ++k) {
+      const std::array<std::size_t, 9>& start = starts[k - l0];
+      if (start[8] == 0) continue;  // a leaf
+      const std::size_t b = nodes_[k].begin;
+      const Cube cell = cells[k];
+      const std::size_t child = nodes_.size();
+      std::size_t count = 0;
+      for (std::size_t q = 0; q < 8; ++q) {
+        if (start[q + 1] == start[q]) continue;
+        const double hh = 0.5 * cell.h;
+        cells.push_back({{cell.o[0] + ((q & 1) ? hh : -hh), cell.o[1] + ((q & 2) ? hh : -hh),
+                          cell.o[2] + ((q & 4) ? hh : -hh)},
+                         hh});
+        nodes_.push_back(Node{0, 0, 0, 0, 0, 0, b + start[q], b + start[q + 1], 0, 0});
+        ++count;
+      }
+      nodes_[k].child = child;
+      nodes_[k].children = count;
     }
-    nodes_[k].child = first;
-    nodes_[k].children = count;
   }
-  for (std::size_t i = 0; i < n_; ++i) {
-    const std::size_t j = idx[i];
+  if (level_begin.back() != nodes_.size()) level_begin.push_back(nodes_.size());
+  const long nt = static_cast<long>(n_);
+#ifdef VAWT_HAVE_OPENMP
+#pragma omp parallel for schedule(static) if (parallel)
+#endif
+  for (long il = 0; il < nt; ++il) {
+    const auto i = static_cast<std::size_t>(il);
+    const std::size_t j = items[i].j;
     ax_[i] = P[0][j];
     ay_[i] = P[1][j];
     az_[i] = P[2][j];
@@ -465,64 +511,122 @@ void TreeSum::build(const FilamentSet& filaments) {
     g_[i] = P[6][j];
     rcl_[i] = P[7][j];
   }
-  // Centres, radii and moments, each cell by one thread over its segments in tree order.
+  // Centres, radii and moments, a level at a time from the leaves up, each cell by one thread:
+  // a leaf from its pieces in tree order; a parent's box, rc_max, sum |alpha| and moments from
+  // its children's (the moments shifted from each child's centre Xc to the parent's X, t = Xc -
+  // X, y = yc + t: A += Ac + M0c x t, B += Bc + M0c t^T, S_q += Sc_q + Bc_q. t^T + t Bc_q.^T +
+  // M0c_q t t^T, exact), its radius from its pieces (exact, not a bound over the children's).
   moments_.assign(nodes_.size() * kMoments, 0.0);
-  const long nn = static_cast<long>(nodes_.size());
+  std::vector<std::array<double, 6>>& box = w.box;
+  box.resize(nodes_.size());
+  for (std::size_t lv = level_begin.size() - 1; lv-- > 0;) {
+    const long l0 = static_cast<long>(level_begin[lv]), l1 = static_cast<long>(level_begin[lv + 1]);
 #ifdef VAWT_HAVE_OPENMP
-#pragma omp parallel for schedule(dynamic, 16)
+#pragma omp parallel for schedule(dynamic, 16) if (parallel && l1 - l0 > 16)
 #endif
-  for (long k = 0; k < nn; ++k) {
-    Node& nd = nodes_[static_cast<std::size_t>(k)];
-    double blo[3] = {1e300, 1e300, 1e300}, bhi[3] = {-1e300, -1e300, -1e300};
-    for (std::size_t j = nd.begin; j < nd.end; ++j) {
-      const double a[3] = {ax_[j], ay_[j], az_[j]};
-      const double d[3] = {dx_[j], dy_[j], dz_[j]};
-      for (int q = 0; q < 3; ++q) {
-        blo[q] = std::min({blo[q], a[q], a[q] + d[q]});
-        bhi[q] = std::max({bhi[q], a[q], a[q] + d[q]});
+    for (long kl = l0; kl < l1; ++kl) {
+      const auto k = static_cast<std::size_t>(kl);
+      Node& nd = nodes_[k];
+      double* m = moments_.data() + k * kMoments;
+      std::array<double, 6>& bx = box[k];  // lo x, y, z, hi x, y, z
+      bx = {1e300, 1e300, 1e300, -1e300, -1e300, -1e300};
+      if (nd.children == 0) {
+        for (std::size_t j = nd.begin; j < nd.end; ++j) {
+          const double a[3] = {ax_[j], ay_[j], az_[j]};
+          const double d[3] = {dx_[j], dy_[j], dz_[j]};
+          for (std::size_t q = 0; q < 3; ++q) {
+            bx[q] = std::min({bx[q], a[q], a[q] + d[q]});
+            bx[3 + q] = std::max({bx[3 + q], a[q], a[q] + d[q]});
+          }
+        }
+      } else {
+        for (std::size_t c = nd.child; c < nd.child + nd.children; ++c) {
+          for (std::size_t q = 0; q < 3; ++q) {
+            bx[q] = std::min(bx[q], box[c][q]);
+            bx[3 + q] = std::max(bx[3 + q], box[c][3 + q]);
+          }
+        }
       }
+      nd.cx = 0.5 * (bx[0] + bx[3]);
+      nd.cy = 0.5 * (bx[1] + bx[4]);
+      nd.cz = 0.5 * (bx[2] + bx[5]);
+      double rho = 0.0;
+      for (std::size_t j = nd.begin; j < nd.end; ++j) {
+        const double d[3] = {dx_[j], dy_[j], dz_[j]};
+        const double y[3] = {ax_[j] + 0.5 * d[0] - nd.cx, ay_[j] + 0.5 * d[1] - nd.cy,
+                             az_[j] + 0.5 * d[2] - nd.cz};
+        const double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        rho = std::max(rho, std::sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]) + 0.5 * l);
+      }
+      nd.radius = rho;
+      if (nd.children == 0) {
+        double rc = 0.0, aa = 0.0;
+        for (std::size_t j = nd.begin; j < nd.end; ++j) {
+          const double d[3] = {dx_[j], dy_[j], dz_[j]};
+          const double y[3] = {ax_[j] + 0.5 * d[0] - nd.cx, ay_[j] + 0.5 * d[1] - nd.cy,
+                               az_[j] + 0.5 * d[2] - nd.cz};
+          const double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+          rc = std::max(rc, std::sqrt(rcl_[j]) / l);
+          aa += std::abs(g_[j]) * l;
+          const double al[3] = {g_[j] * d[0], g_[j] * d[1], g_[j] * d[2]};
+          for (int q = 0; q < 3; ++q)
+            m[q] += al[q];
+          m[3] += al[1] * y[2] - al[2] * y[1];
+          m[4] += al[2] * y[0] - al[0] * y[2];
+          m[5] += al[0] * y[1] - al[1] * y[0];
+          for (int a = 0; a < 3; ++a) {
+            for (int b = 0; b < 3; ++b)
+              m[6 + 3 * a + b] += al[a] * y[b];
+          }
+          // second moments <y y^T> = y y^T + d d^T / 12, upper triangle xx xy xz yy yz zz
+          const double yy[6] = {y[0] * y[0] + d[0] * d[0] / 12.0, y[0] * y[1] + d[0] * d[1] / 12.0,
+                                y[0] * y[2] + d[0] * d[2] / 12.0, y[1] * y[1] + d[1] * d[1] / 12.0,
+                                y[1] * y[2] + d[1] * d[2] / 12.0, y[2] * y[2] + d[2] * d[2] / 12.0};
+          for (int q = 0; q < 3; ++q) {
+            for (int s = 0; s < 6; ++s)
+              m[15 + 6 * q + s] += al[q] * yy[s];
+          }
+        }
+        nd.rc_max = rc;
+        nd.alpha_abs = aa;
+        continue;
+      }
+      double rc = 0.0, aa = 0.0;
+      static constexpr int kUpper[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
+      for (std::size_t c = nd.child; c < nd.child + nd.children; ++c) {
+        const Node& ch = nodes_[c];
+        rc = std::max(rc, ch.rc_max);
+        aa += ch.alpha_abs;
+        const double* mc = moments_.data() + c * kMoments;
+        const double t[3] = {ch.cx - nd.cx, ch.cy - nd.cy, ch.cz - nd.cz};
+        const double* M0 = mc;
+        const double* B = mc + 6;  // B[3 a + b] = sum alpha_a y_b
+        for (int q = 0; q < 3; ++q)
+          m[q] += M0[q];
+        m[3] += mc[3] + (M0[1] * t[2] - M0[2] * t[1]);
+        m[4] += mc[4] + (M0[2] * t[0] - M0[0] * t[2]);
+        m[5] += mc[5] + (M0[0] * t[1] - M0[1] * t[0]);
+        for (int a = 0; a < 3; ++a) {
+          for (int b = 0; b < 3; ++b)
+            m[6 + 3 * a + b] += B[3 * a + b] + M0[a] * t[b];
+        }
+        for (int q = 0; q < 3; ++q) {
+          for (int s = 0; s < 6; ++s) {
+            const int a = kUpper[s][0], b = kUpper[s][1];
+            m[15 + 6 * q + s] += mc[15 + 6 * q + s] + B[3 * q + a] * t[b] + t[a] * B[3 * q + b] +
+                                 M0[q] * t[a] * t[b];
+          }
+        }
+      }
+      nd.rc_max = rc;
+      nd.alpha_abs = aa;
     }
-    nd.cx = 0.5 * (blo[0] + bhi[0]);
-    nd.cy = 0.5 * (blo[1] + bhi[1]);
-    nd.cz = 0.5 * (blo[2] + bhi[2]);
-    double* m = moments_.data() + static_cast<std::size_t>(k) * kMoments;
-    double rho = 0.0, rc = 0.0, aa = 0.0;
-    for (std::size_t j = nd.begin; j < nd.end; ++j) {
-      const double d[3] = {dx_[j], dy_[j], dz_[j]};
-      const double y[3] = {ax_[j] + 0.5 * d[0] - nd.cx, ay_[j] + 0.5 * d[1] - nd.cy,
-                           az_[j] + 0.5 * d[2] - nd.cz};
-      const double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-      rho = std::max(rho, std::sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]) + 0.5 * l);
-      rc = std::max(rc, std::sqrt(rcl_[j]) / l);
-      aa += std::abs(g_[j]) * l;
-      const double al[3] = {g_[j] * d[0], g_[j] * d[1], g_[j] * d[2]};
-      for (int q = 0; q < 3; ++q)
-        m[q] += al[q];
-      m[3] += al[1] * y[2] - al[2] * y[1];
-      m[4] += al[2] * y[0] - al[0] * y[2];
-      m[5] += al[0] * y[1] - al[1] * y[0];
-      for (int a = 0; a < 3; ++a) {
-        for (int b = 0; b < 3; ++b)
-          m[6 + 3 * a + b] += al[a] * y[b];
-      }
-      // second moments <y y^T> = y y^T + d d^T / 12, upper triangle xx xy xz yy yz zz
-      const double yy[6] = {y[0] * y[0] + d[0] * d[0] / 12.0, y[0] * y[1] + d[0] * d[1] / 12.0,
-                            y[0] * y[2] + d[0] * d[2] / 12.0, y[1] * y[1] + d[1] * d[1] / 12.0,
-                            y[1] * y[2] + d[1] * d[2] / 12.0, y[2] * y[2] + d[2] * d[2] / 12.0};
-      for (int q = 0; q < 3; ++q) {
-        for (int s = 0; s < 6; ++s)
-          m[15 + 6 * q + s] += al[q] * yy[s];
-      }
-    }
-    nd.radius = rho;
-    nd.rc_max = rc;
-    nd.alpha_abs = aa;
   }
   stats_.build_seconds += seconds_since(t0);
 }
 
 void TreeSum::make_lists(const double lo[3], const double hi[3],
-                         const std::vector<std::size_t>& start, Lists& l) const {
+                         const std::vector<std::size_t>& start, double theta, Lists& l) const {
   l.far.clear();
   l.near.clear();
   std::vector<std::size_t>& stack = l.stack;
@@ -534,7 +638,7 @@ void TreeSum::make_lists(const double lo[3], const double hi[3],
     stack.pop_back();
     const Node& nd = nodes_[k];
     const double dist = box_distance(lo, hi, nd.cx, nd.cy, nd.cz);
-    if (nd.radius + opt_.core_factor * nd.rc_max < opt_.theta * dist) {
+    if (nd.radius + opt_.core_factor * nd.rc_max < theta * dist) {
       l.far.push_back(k);
     } else if (nd.children == 0) {
       l.near.push_back(k);
@@ -548,7 +652,7 @@ void TreeSum::make_lists(const double lo[3], const double hi[3],
 
 void TreeSum::make_local_lists(const double Y[3], double r_t, const double lo[3],
                                const double hi[3], const std::vector<std::size_t>& start,
-                               Lists& l) const {
+                               double theta, Lists& l) const {
   l.far.clear();
   l.near.clear();
   std::vector<std::size_t>& stack = l.stack;
@@ -563,9 +667,9 @@ void TreeSum::make_local_lists(const double Y[3], double r_t, const double lo[3]
                                 (Y[2] - nd.cz) * (Y[2] - nd.cz));
     const double dist = box_distance(lo, hi, nd.cx, nd.cy, nd.cz);
     const double rr = nd.radius + opt_.core_factor * nd.rc_max;
-    if (rr + r_t < opt_.theta * dc) {
+    if (rr + r_t < theta * dc) {
       l.far.push_back(k);  // into the local expansion
-    } else if (nd.children == 0 || rr < opt_.theta * dist || rr <= r_t) {
+    } else if (nd.children == 0 || rr < theta * dist || rr <= r_t) {
       // a leaf, accepted by every group, or smaller than the target cell: the groups take it
       // from here (a larger cell is split here, so that its children may enter the expansion)
       l.near.push_back(k);
@@ -578,20 +682,50 @@ void TreeSum::make_local_lists(const double Y[3], double r_t, const double lo[3]
 
 double TreeSum::add_velocities(const double* x, const double* y, const double* z, std::size_t n,
                                Eigen::Matrix3Xd& u, int threads) const {
+  return sum(x, y, z, n, u, threads, opt_.theta);
+}
+
+double TreeSum::add_velocities_accurate(const double* x, const double* y, const double* z,
+                                        std::size_t n, Eigen::Matrix3Xd& u, int threads) const {
+  return opt_.theta_accurate > 0.0 ? sum(x, y, z, n, u, threads, opt_.theta_accurate)
+                                   : exact_sum(x, y, z, n, u, threads);
+}
+
+double TreeSum::exact_sum(const double* x, const double* y, const double* z, std::size_t n,
+                          Eigen::Matrix3Xd& u, int threads) const {
   if (n == 0 || n_ == 0) return 0.0;
   const auto t0 = clock_type::now();
-  if (n <= opt_.direct_below) {
-    std::vector<std::size_t> all(n);
-    std::iota(all.begin(), all.end(), std::size_t{0});
-    const double* near[8] = {ax_.data(), ay_.data(), az_.data(), dx_.data(),
-                             dy_.data(), dz_.data(), g_.data(),  rcl_.data()};
-    eval_group(near, n_, nullptr, 0, 0, opt_.order, all.data(), n, x, y, z, u.data());
-    const double pairs = static_cast<double>(n) * static_cast<double>(n_);
-    stats_.pairs += pairs;
-    stats_.sum_seconds += seconds_since(t0);
-    return pairs;
+  const double* src[8] = {ax_.data(), ay_.data(), az_.data(), dx_.data(),
+                          dy_.data(), dz_.data(), g_.data(),  rcl_.data()};
+  // a few targets per chunk: the load points are about a hundred, the pieces tens of thousands
+  constexpr std::size_t kChunk = 4;
+  const long chunks = static_cast<long>((n + kChunk - 1) / kChunk);
+  std::vector<std::size_t>& all = scratch_.all;
+  all.resize(n);
+  std::iota(all.begin(), all.end(), std::size_t{0});
+  double* out = u.data();
+#ifdef VAWT_HAVE_OPENMP
+  const int nt = threads > 0 ? threads : omp_get_max_threads();
+#pragma omp parallel for num_threads(nt) schedule(static)
+#endif
+  for (long c = 0; c < chunks; ++c) {
+    const std::size_t i0 = static_cast<std::size_t>(c) * kChunk;
+    eval_group(src, n_, nullptr, 0, 0, opt_.order, all.data() + i0, std::min(kChunk, n - i0), x, y,
+               z, out);
   }
-  const std::vector<std::size_t> order = morton_order(x, y, z, n);
+  (void)threads;
+  const double pairs = static_cast<double>(n) * static_cast<double>(n_);
+  stats_.pairs += pairs;
+  stats_.sum_seconds += seconds_since(t0);
+  return pairs;
+}
+
+double TreeSum::sum(const double* x, const double* y, const double* z, std::size_t n,
+                    Eigen::Matrix3Xd& u, int threads, double theta) const {
+  if (n == 0 || n_ == 0) return 0.0;
+  const auto t0 = clock_type::now();
+  std::vector<std::size_t>& order = scratch_.order;
+  morton_order(x, y, z, n, scratch_.key, order);
   const std::size_t G = opt_.group_size;
   // Target cells: runs of consecutive targets in Morton order, a group (G targets) at the finest
   // level, kFanout groups (then kFanout cells) at each level above, up to local_size targets (the
@@ -615,12 +749,24 @@ double TreeSum::add_velocities(const double* x, const double* y, const double* z
   };
 #ifdef VAWT_HAVE_OPENMP
   const int nt = threads > 0 ? threads : omp_get_max_threads();
+#else
+  const int nt = 1;
+#endif
+  if (thread_scratch_.size() < static_cast<std::size_t>(nt))
+    thread_scratch_.resize(static_cast<std::size_t>(nt));
+#ifdef VAWT_HAVE_OPENMP
 #pragma omp parallel num_threads(nt) reduction(+ : pairs, expansions)
 #endif
   {
-    Lists l, l2;
-    std::vector<Lists> cl(static_cast<std::size_t>(levels) + 1);
-    GroupBuffers buf;
+#ifdef VAWT_HAVE_OPENMP
+    ThreadScratch& buf = thread_scratch_[static_cast<std::size_t>(omp_get_thread_num())];
+#else
+    ThreadScratch& buf = thread_scratch_[0];
+#endif
+    Lists& l = buf.l;
+    Lists& l2 = buf.l2;
+    std::vector<Lists>& cl = buf.cl;
+    cl.resize(static_cast<std::size_t>(levels) + 1);
     const double* gathered[8];
     // the cells `cells` into the far buffer from position at on (field k at f + k cap)
     auto fill_far = [&](const std::vector<std::size_t>& cells, std::size_t at) {
@@ -643,7 +789,7 @@ double TreeSum::add_velocities(const double* x, const double* y, const double* z
                      const Jet* L, const double* Y) {
       double lo[3], hi[3];
       box_of(i0, i1, lo, hi);
-      make_lists(lo, hi, start, l);
+      make_lists(lo, hi, start, theta, l);
       const std::size_t nf = l.far.size();
       const std::size_t cap = nf + l.near.size();
       if (buf.cap < cap) {
@@ -656,7 +802,7 @@ double TreeSum::add_velocities(const double* x, const double* y, const double* z
         const Lists* sub = &l;
         if (Gn < G) {
           box_of(j0, j1, lo, hi);
-          make_lists(lo, hi, l.near, l2);
+          make_lists(lo, hi, l.near, theta, l2);
           fill_far(l2.far, nf);
           sub = &l2;
         }
@@ -710,7 +856,7 @@ double TreeSum::add_velocities(const double* x, const double* y, const double* z
                                     (z[i] - Y[2]) * (z[i] - Y[2])));
       }
       Lists& cd = cl[depth];
-      make_local_lists(Y, r_t, lo, hi, start, cd);
+      make_local_lists(Y, r_t, lo, hi, start, theta, cd);
       Jet L[3];
       if (Lp != nullptr) {
         for (int a = 0; a < 3; ++a)
@@ -764,7 +910,8 @@ std::vector<double> TreeSum::error_bound(const double* x, const double* y, const
   if (n == 0 || n_ == 0) return e;
   const double p = opt_.order;
   // the groups, near groups and lists of add_velocities (without local expansions)
-  const std::vector<std::size_t> order = morton_order(x, y, z, n);
+  std::vector<std::size_t>& order = scratch_.order;
+  morton_order(x, y, z, n, scratch_.key, order);
   const std::size_t G = opt_.group_size;
   const std::size_t Gn = opt_.near_group > 0 ? std::min(opt_.near_group, G) : G;
   auto box_of = [&](std::size_t i0, std::size_t i1, double lo[3], double hi[3]) {
@@ -786,13 +933,13 @@ std::vector<double> TreeSum::error_bound(const double* x, const double* y, const
     const std::size_t i1 = std::min(n, i0 + G);
     double lo[3], hi[3];
     box_of(i0, i1, lo, hi);
-    make_lists(lo, hi, root, l);
+    make_lists(lo, hi, root, opt_.theta, l);
     for (std::size_t j0 = i0; j0 < i1; j0 += Gn) {
       const std::size_t j1 = std::min(i1, j0 + Gn);
       l2.far.clear();
       if (Gn < G) {
         box_of(j0, j1, lo, hi);
-        make_lists(lo, hi, l.near, l2);
+        make_lists(lo, hi, l.near, opt_.theta, l2);
       }
       for (std::size_t t = j0; t < j1; ++t) {
         add(order[t], l.far);
@@ -807,6 +954,7 @@ std::unique_ptr<FarField> make_far_field(const AeroParams& params) {
   if (params.wake_sum == WakeSum::kTree) {
     TreeOptions o;
     o.theta = params.wake_theta;
+    o.theta_accurate = params.wake_theta_loads;
     return std::make_unique<TreeSum>(o);
   }
   return std::make_unique<DirectSum>();

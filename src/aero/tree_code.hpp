@@ -76,16 +76,24 @@
 ///
 /// Threads: OpenMP over target groups (top target cells with local expansions; dynamic schedule);
 /// each target's sum is taken by one thread over its lists in tree order, so the result does not
-/// depend on the thread count, bit for bit. The tree build is serial (deterministic); the moments
-/// are computed per cell in parallel (each cell by one thread, in segment order).
+/// depend on the thread count, bit for bit. The build is deterministic too: the pieces are cut in
+/// parallel into fixed places, the octree is partitioned a level at a time (the level's cells in
+/// parallel, each by one thread), and the moments are computed a level at a time from the leaves
+/// up, each cell by one thread (OpenMP only from kParallelBuild segments on: a small set costs less
+/// than a parallel region's start). A leaf's moments are summed over its pieces; a parent's are
+/// its children's shifted to its centre (exact: y = y_c + t, t = X_c - X), its radius taken over
+/// its pieces (exact, not the bound over its children's).
 ///
 /// Usage:
 ///   vawt::aero::TreeSum tree({.theta = 0.5});
 ///   tree.build(filaments);
 ///   tree.add_velocities(x, y, z, n, u, threads);
 #include <Eigen/Core>
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "aero/biot_savart.hpp"
@@ -105,11 +113,13 @@ struct TreeOptions {
   double core_factor = 2.0;  ///< c in the opening criterion rho + c rc_max < theta dist [-]
   /// Segments longer than split x the median length are cut into equal pieces (0: none) [-].
   double split = 2.0;
-  /// A call with at most this many targets is summed directly (every cell opened) [-].
-  std::size_t direct_below = 0;
   /// Targets in a top target cell of the local expansions (0: none; the evaluation section of
   /// the file comment) [-].
   std::size_t local_size = 0;
+  /// theta of add_velocities_accurate, for the few targets whose velocities enter the model's
+  /// results directly (the blade's load points: AeroParams::wake_theta_loads); 0: the exact sum
+  /// over the pieces (each target's sum in tree order, OpenMP over the targets) [-].
+  double theta_accurate = 0.3;
 };
 
 class TreeSum final : public FarField {
@@ -118,6 +128,9 @@ class TreeSum final : public FarField {
   void build(const FilamentSet& filaments) override;
   double add_velocities(const double* x, const double* y, const double* z, std::size_t n,
                         Eigen::Matrix3Xd& u, int threads) const override;
+  /// The sum at theta_accurate (TreeOptions), the exact sum over the pieces where it is 0.
+  double add_velocities_accurate(const double* x, const double* y, const double* z, std::size_t n,
+                                 Eigen::Matrix3Xd& u, int threads) const override;
   std::size_t size() const override { return n_src_; }
   /// The pieces the tree holds (segments after the split) [-].
   std::size_t pieces() const { return n_; }
@@ -145,15 +158,51 @@ class TreeSum final : public FarField {
     std::vector<std::size_t> far, near, stack;
   };
   static constexpr std::size_t kMoments = 3 + 3 + 9 + 18;  ///< M0, A, B, S_x..S_z (upper, 6 each)
+  /// A piece's centre [m] and its index before the octree's permutation.
+  struct Item {
+    double c[3];
+    std::size_t j;
+  };
+  /// An octree cell's cube: centre [m] and half side [m].
+  struct Cube {
+    double o[3];
+    double h;
+  };
+  /// Work buffers kept from call to call, so that their memory is reused: allocating the wake's
+  /// size afresh at every step costs its page faults (measured on the 17-m reference run at
+  /// theta 0.8: 1.3 s of the builds' 2.1 s, BENCHMARKS.md).
+  struct Scratch {
+    std::vector<double> len, sorted, piece[8];
+    std::vector<std::size_t> first, level_begin, order, all;
+    std::vector<Item> items, tmp;
+    std::vector<Cube> cubes;
+    std::vector<std::array<std::size_t, 9>> starts;
+    std::vector<std::array<double, 6>> box;
+    std::vector<std::pair<std::uint64_t, std::size_t>> key;
+  };
+  /// One OpenMP thread's buffers in add_velocities: its lists, the gathered near pieces (ax, ay,
+  /// az, dx, dy, dz, g, rcl) and the far cells (kFarFields arrays of cap values).
+  struct ThreadScratch {
+    Lists l, l2;
+    std::vector<Lists> cl;
+    std::vector<double> near[8], far;
+    std::size_t cap = 0;
+  };
 
   /// The lists of a group with the box [box_lo, box_hi], its traversal started from the cells
   /// `start` (in order).
   void make_lists(const double box_lo[3], const double box_hi[3],
-                  const std::vector<std::size_t>& start, Lists& l) const;
+                  const std::vector<std::size_t>& start, double theta, Lists& l) const;
   /// The lists of a local-expansion cell (centre Y, radius r_t, box [lo, hi]): l.far the cells
   /// taken into its local expansion, l.near the cells where its groups start their traversal.
   void make_local_lists(const double Y[3], double r_t, const double lo[3], const double hi[3],
-                        const std::vector<std::size_t>& start, Lists& l) const;
+                        const std::vector<std::size_t>& start, double theta, Lists& l) const;
+  /// add_velocities at opening parameter theta.
+  double sum(const double* x, const double* y, const double* z, std::size_t n, Eigen::Matrix3Xd& u,
+             int threads, double theta) const;
+  /// The direct sum over the pieces.
+  double exact_sum(const double* x, const double* y, const double* z, std::size_t n,
+                   Eigen::Matrix3Xd& u, int threads) const;
 
   TreeOptions opt_;
   std::size_t n_src_ = 0;                                      ///< filaments given to build()
@@ -161,6 +210,8 @@ class TreeSum final : public FarField {
   std::vector<double> ax_, ay_, az_, dx_, dy_, dz_, g_, rcl_;  ///< tree order, as FilamentSet
   std::vector<Node> nodes_;                                    ///< [0]: root
   std::vector<double> moments_;                                ///< kMoments per node
+  mutable Scratch scratch_;
+  mutable std::vector<ThreadScratch> thread_scratch_;  ///< one per OpenMP thread
   mutable FarFieldStats stats_;
 };
 

@@ -55,6 +55,7 @@ void validate(const AeroParams& params, const OperatingPoint& op) {
 VortexModel::VortexModel(AeroParams params, OperatingPoint op, std::unique_ptr<FarField> far)
     : params_(std::move(params)), op_(op), far_(far ? std::move(far) : make_far_field(params_)) {
   validate(params_, op_);
+  if (params_.wake_sum == WakeSum::kTree) near_far_ = make_far_field(params_);
   if (params_.core_radius <= 0.0) params_.core_radius = 0.05 * params_.chord;
   const double L = params_.path->length();
   for (int k = 0; k <= params_.elements; ++k) {
@@ -98,6 +99,11 @@ VortexModel::VortexModel(const VortexModel& o)
       far_(o.far_->clone()),
       far_filaments_(o.far_filaments_),
       near_(o.near_),
+      near_far_(o.near_far_ ? o.near_far_->clone() : nullptr),
+      wake_x_(o.wake_x_),
+      wake_y_(o.wake_y_),
+      wake_z_(o.wake_z_),
+      wake_u_(o.wake_u_),
       low_(o.low_),
       high_(o.high_),
       node_chord_(o.node_chord_),
@@ -429,8 +435,8 @@ void VortexModel::evaluate_loads() {
 
   // The older wake's velocity at the load points (far field), then the bound rings' influence.
   Eigen::Matrix3Xd u_far = Eigen::Matrix3Xd::Zero(3, static_cast<Eigen::Index>(n_targets));
-  state_.interactions += far_->add_velocities(tg.x.data(), tg.y.data(), tg.z.data(), n_targets,
-                                              u_far, params_.threads);
+  state_.interactions += far_->add_velocities_accurate(tg.x.data(), tg.y.data(), tg.z.data(),
+                                                       n_targets, u_far, params_.threads);
   std::vector<Eigen::Vector3d> u0(nel);
   for (std::size_t b = 0; b < nb; ++b) {
     for (std::size_t e = 0; e < ne; ++e)
@@ -605,7 +611,12 @@ void VortexModel::step() {
 
   // Convect the wake: all rows but the frozen far wake with the induced velocity of every
   // filament.
-  std::vector<double> x, y, z;
+  std::vector<double>& x = wake_x_;
+  std::vector<double>& y = wake_y_;
+  std::vector<double>& z = wake_z_;
+  x.clear();
+  y.clear();
+  z.clear();
   for (const BladeWake& b : state_.blades) {
     for (std::size_t kr = b.frozen; kr < b.rows.size(); ++kr) {
       for (const auto& p : b.rows[kr].x_in) {
@@ -615,11 +626,18 @@ void VortexModel::step() {
       }
     }
   }
-  Eigen::Matrix3Xd u = Eigen::Matrix3Xd::Zero(3, static_cast<Eigen::Index>(x.size()));
+  Eigen::Matrix3Xd& u = wake_u_;
+  u.setZero(3, static_cast<Eigen::Index>(x.size()));
   state_.interactions +=
       far_->add_velocities(x.data(), y.data(), z.data(), x.size(), u, params_.threads);
-  state_.interactions +=
-      near_.add_velocities(x.data(), y.data(), z.data(), x.size(), u, params_.threads);
+  if (near_far_) {
+    near_far_->build(near_);
+    state_.interactions +=
+        near_far_->add_velocities(x.data(), y.data(), z.data(), x.size(), u, params_.threads);
+  } else {
+    state_.interactions +=
+        near_.add_velocities(x.data(), y.data(), z.data(), x.size(), u, params_.threads);
+  }
   const double dt = op_.dt;
   Eigen::Index k = 0;
   for (BladeWake& b : state_.blades) {

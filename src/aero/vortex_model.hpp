@@ -106,6 +106,12 @@ class VortexModel {
   const AeroParams& params() const { return params_; }
   const OperatingPoint& operating_point() const { return op_; }
   const FarField& far_field() const { return *far_; }
+  /// The far field's work and time, with the near wake's tree at the wake nodes (near_far_).
+  FarFieldStats wake_sum_stats() const {
+    FarFieldStats s = far_->stats();
+    if (near_far_) s += near_far_->stats();
+    return s;
+  }
 
   /// Bound plus shed circulation per element column at the last step, largest magnitude over all
   /// columns, relative to the largest bound circulation (Kelvin: zero to round-off).
@@ -186,7 +192,13 @@ class VortexModel {
   // Workspace of a step (rebuilt every step, not state).
   std::unique_ptr<FarField> far_;
   FilamentSet far_filaments_, near_;
-  long low_ = 0, high_ = 0;  ///< Re clamping of the latest G evaluation
+  /// near_ summed at the wake's nodes by a tree when the far field is one (the near wake's
+  /// hundred-odd filaments against thousands of nodes: about 8 % of a reference run's pair
+  /// interactions if summed directly); null: near_ summed directly.
+  std::unique_ptr<FarField> near_far_;
+  std::vector<double> wake_x_, wake_y_, wake_z_;  ///< the wake nodes convected, kept from step
+  Eigen::Matrix3Xd wake_u_;                       ///< to step (their memory reused) [m], [m/s]
+  long low_ = 0, high_ = 0;                       ///< Re clamping of the latest G evaluation
   /// Unit chord (toward the trailing edge) at each blade node of the last loads, inertial:
   /// [blade][node], the mean of the adjacent elements' chords (WakeOrigin::kTrailingEdge).
   std::vector<std::vector<Eigen::Vector3d>> node_chord_;

@@ -182,7 +182,7 @@ AeroelasticRun run_aeroelastic(const beam::BeamModel& model, const AeroelasticSe
   if (run.profiles.empty() && !run.records.empty()) take_profiles(run.records.back().azimuth_deg);
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   run.interactions = sim.aero().interactions();
-  run.far = sim.aero().far_field().stats();
+  run.far = sim.aero().wake_sum_stats();
   run.solve = solve_stats(sim.aero(), iterations_max);
   run.structure_seconds = sim.structure_seconds();
 

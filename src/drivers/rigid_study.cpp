@@ -146,7 +146,7 @@ RigidRun run_rigid(const RigidSettings& s, const core::OperatingPoint& op, io::S
   run.re_clamped_low = model.re_clamped_low();
   run.re_clamped_high = model.re_clamped_high();
   run.final_wake_nodes = model.wake_nodes();
-  run.far = model.far_field().stats();
+  run.far = model.wake_sum_stats();
   run.solve = solve_stats(model, iterations_max);
   return run;
 }

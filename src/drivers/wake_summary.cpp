@@ -13,6 +13,9 @@ nlohmann::json wake_sum_json(const aero::AeroParams& p, const aero::FarFieldStat
           {"interactions_per_step", steps > 0 ? interactions / static_cast<double>(steps) : 0.0},
           {"pair_interactions", far.pairs},
           {"expansion_evaluations", far.expansions},
+          {"theta_loads", tree ? p.wake_theta_loads : 0.0},
+          {"build_time_s", far.build_seconds},
+          {"sum_time_s", far.sum_seconds},
           {"time_s", t},
           {"time_share", seconds > 0.0 ? t / seconds : 0.0}};
 }

@@ -752,6 +752,7 @@ AeroConfig read_aero(const std::optional<Node>& a, const Case& c) {
                   "iterations",
                   "wake_sum",
                   "wake_theta",
+                  "wake_theta_loads",
                   "far_wake_diameters",
                   "far_wake",
                   "dynamic_stall",
@@ -831,6 +832,14 @@ AeroConfig read_aero(const std::optional<Node>& a, const Case& c) {
   if (p.wake_theta > 1.0) {
     throw InputError(a->path() + ".wake_theta", format_number(p.wake_theta),
                      "the tree code's opening parameter theta, 0 to 1");
+  }
+  p.wake_theta_loads = a->non_negative_or("wake_theta_loads", p.wake_theta_loads,
+                                          "the tree code's opening parameter at the blade's load "
+                                          "points, 0 (exact) to 1");
+  if (p.wake_theta_loads > 1.0) {
+    throw InputError(
+        a->path() + ".wake_theta_loads", format_number(p.wake_theta_loads),
+        "the tree code's opening parameter at the blade's load points, 0 (exact) to 1");
   }
   p.far_wake_diameters =
       a->non_negative_or("far_wake_diameters", p.far_wake_diameters,
@@ -1310,6 +1319,14 @@ void apply_overrides(Case& c, const Overrides& o) {
                        "the tree code's opening parameter theta, 0 to 1");
     }
     c.aero.params.wake_theta = *o.wake_theta;
+  }
+  if (o.wake_theta_loads) {
+    if (!(*o.wake_theta_loads >= 0.0 && *o.wake_theta_loads <= 1.0)) {
+      throw InputError("--wake-theta-loads", format_number(*o.wake_theta_loads),
+                       "the tree code's opening parameter at the blade's load points, 0 (exact) "
+                       "to 1");
+    }
+    c.aero.params.wake_theta_loads = *o.wake_theta_loads;
   }
   if (o.far_wake_diameters) {
     if (!(*o.far_wake_diameters >= 0.0 && std::isfinite(*o.far_wake_diameters))) {

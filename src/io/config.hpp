@@ -175,6 +175,7 @@ struct Overrides {
   bool rigid = false;                        ///< --rigid (no structure: no --substeps)
   std::string wake_sum;                      ///< --wake-sum direct|tree ("": the config's)
   std::optional<double> wake_theta;          ///< --wake-theta [-]
+  std::optional<double> wake_theta_loads;    ///< --wake-theta-loads [-]
   std::optional<double> far_wake_diameters;  ///< --far-wake-diameters [-]
   std::string far_wake;                      ///< --far-wake drop|freeze ("": the config's)
   // design search (vawt-optimize; applied by apply_overrides(ProblemConfig&, ...))

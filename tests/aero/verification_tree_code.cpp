@@ -164,10 +164,17 @@ TEST(TreeCode, ErrorFallsWithThetaAndStaysBelowTheBound) {
     }
     std::printf("   %.3f\n", work / (20000.0 * 2000.0));
   }
-  // the default theta and order (0.5, 2): below 1e-3 of the largest velocity on this cloud (3.7e-4)
+  // TreeOptions' default theta and order (0.5, 2): below 1e-3 of the largest velocity on this
+  // cloud; the model's default at the wake nodes (AeroParams::wake_theta 0.8): below 1e-2 (the
+  // table above, at leaf 24: 5.7e-4 and 5.1e-3)
   aero::TreeSum tree;
   tree.build(c.f);
   EXPECT_LT(max_rel(sum(tree, c.x, c.y, c.z, 2), ref), 1e-3);
+  aero::TreeOptions o;
+  o.theta = aero::AeroParams{}.wake_theta;
+  aero::TreeSum model_default(o);
+  model_default.build(c.f);
+  EXPECT_LT(max_rel(sum(model_default, c.x, c.y, c.z, 2), ref), 1e-2);
 }
 
 TEST(TreeCode, ThreadCountIndependent) {
@@ -179,6 +186,59 @@ TEST(TreeCode, ThreadCountIndependent) {
   const Eigen::Matrix3Xd u3 = sum(tree, c.x, c.y, c.z, 3);
   EXPECT_EQ((u1 - u2).cwiseAbs().maxCoeff(), 0.0);  // bit for bit
   EXPECT_EQ((u1 - u3).cwiseAbs().maxCoeff(), 0.0);
+}
+
+// The load points' sum (FarField::add_velocities_accurate, TreeOptions::theta_accurate): 0 is
+// the direct sum over the tree's pieces, to round-off, and independent of the thread count; the
+// default 0.3 is well below the wake nodes' error at theta 0.8 (measured on this cloud: 1.0e-4
+// and 3.6e-3 of the largest velocity).
+TEST(TreeCode, AccurateSumAtTheLoadPoints) {
+  const Cloud c = random_cloud(20000, 94, 5);
+  aero::DirectSum direct;
+  direct.build(c.f);
+  const Eigen::Matrix3Xd ref = sum(direct, c.x, c.y, c.z, 2);
+  auto accurate = [&](const aero::TreeSum& t, int threads) {
+    Eigen::Matrix3Xd u = Eigen::Matrix3Xd::Zero(3, static_cast<Eigen::Index>(c.x.size()));
+    t.add_velocities_accurate(c.x.data(), c.y.data(), c.z.data(), c.x.size(), u, threads);
+    return u;
+  };
+  aero::TreeOptions o;
+  o.theta = 0.8;
+  o.theta_accurate = 0.0;
+  aero::TreeSum exact(o);
+  exact.build(c.f);
+  const Eigen::Matrix3Xd u1 = accurate(exact, 1);
+  // 20 000 terms of mixed sign in tree order: round-off ~ 1e-16 x terms of the largest term
+  EXPECT_LT(max_rel(u1, ref), 1e-12);
+  EXPECT_EQ((u1 - accurate(exact, 3)).cwiseAbs().maxCoeff(), 0.0);  // bit for bit
+  EXPECT_EQ(exact.stats().expansions, 0.0);
+  o.theta_accurate = 0.3;
+  aero::TreeSum tree(o);
+  tree.build(c.f);
+  const double e_loads = max_rel(accurate(tree, 2), ref);
+  const double e_wake = max_rel(sum(tree, c.x, c.y, c.z, 2), ref);
+  std::printf("94 targets: theta_accurate 0.3 error %.2e, theta 0.8 error %.2e\n", e_loads, e_wake);
+  EXPECT_GT(e_loads, 0.0);  // an approximation, not the exact path
+  EXPECT_LT(e_loads, 1e-3);
+  EXPECT_LT(e_loads, 0.1 * e_wake);
+}
+
+// The tree keeps its work buffers from build to build (TreeSum::Scratch, ThreadScratch): a tree
+// rebuilt on a smaller set and then on the first again gives, bit for bit, what fresh trees give.
+TEST(TreeCode, RebuildsReuseTheirBuffersExactly) {
+  const Cloud a = random_cloud(12000, 700, 21), b = random_cloud(9000, 400, 22);
+  auto fresh = [](const Cloud& c) {
+    aero::TreeSum t;
+    t.build(c.f);
+    return sum(t, c.x, c.y, c.z, 2);
+  };
+  const Eigen::Matrix3Xd ua = fresh(a), ub = fresh(b);
+  aero::TreeSum t;
+  for (const Cloud* c : {&a, &b, &a}) {
+    t.build(c->f);
+    const Eigen::Matrix3Xd u = sum(t, c->x, c->y, c->z, 2);
+    EXPECT_EQ((u - (c == &a ? ua : ub)).cwiseAbs().maxCoeff(), 0.0);
+  }
 }
 
 TEST(TreeCode, RealWake) {
@@ -211,7 +271,10 @@ TEST(TreeCode, RealWake) {
     EXPECT_LT(e, prev) << theta;
     prev = e;
     if (theta == 0.5) {
-      EXPECT_LT(e, 1e-3);  // the default: the stated bound on a real wake
+      EXPECT_LT(e, 1e-3);  // TreeOptions' default: its stated bound on a real wake (2.6e-4)
+    }
+    if (theta == aero::AeroParams{}.wake_theta) {
+      EXPECT_LT(e, 1e-2);  // the model's default at the wake nodes: its stated bound (5.8e-3)
     }
   }
   EXPECT_LT(prev, 1e-12);  // theta 0: round-off

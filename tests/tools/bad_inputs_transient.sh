@@ -100,6 +100,9 @@ mk strut 's|^aero:|aero:\n  losses: {struts: [{z_m: 1, r_inner_m: 0, r_outer_m: 
 check strut "aero.losses.struts[0].cd" -- "$cfgdir/.bad-strut.yaml"
 mk shadow 's|^aero:|aero:\n  losses: {column: {diameter_m: 0.4, shadow: wake}}|'
 check shadow "aero.losses.column.shadow" -- "$cfgdir/.bad-shadow.yaml"
+mk theta_loads 's|^aero:|aero:\n  wake_theta_loads: 1.5|'
+check theta_loads "aero.wake_theta_loads" -- "$cfgdir/.bad-theta_loads.yaml"
+check theta_loads_flag "--wake-theta-loads: got '-0.1'" -- "$good" --wake-theta-loads -0.1
 
 # --- issue 13, one check per class
 small=(--revs 1 --steps-per-rev 8 --elements 4)

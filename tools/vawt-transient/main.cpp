@@ -94,6 +94,8 @@ int main(int argc, char** argv) {
   app.add_option("--threads", o.threads, "OpenMP threads for the wake");
   app.add_option("--wake-sum", o.wake_sum, "the wake's velocity sum: direct | tree");
   app.add_option("--wake-theta", o.wake_theta, "the tree code's opening parameter (0: exact)");
+  app.add_option("--wake-theta-loads", o.wake_theta_loads,
+                 "the tree code's opening parameter at the blade's load points (0: exact)");
   app.add_option("--far-wake-diameters", o.far_wake_diameters,
                  "manage the wake beyond this many diameters downstream (0: full wake)");
   app.add_option("--far-wake", o.far_wake, "the far wake: drop | freeze");
