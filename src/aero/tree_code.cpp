@@ -48,9 +48,6 @@ double seconds_since(clock_type::time_point t0) {
   return std::chrono::duration<double>(clock_type::now() - t0).count();
 }
 
-/// Segments from which the build uses OpenMP [-].
-constexpr std::size_t kParallelBuild = 8192;
-
 /// Target cells per target cell one level up (local expansions) [-].
 constexpr std::size_t kFanout = 4;
 
@@ -352,17 +349,11 @@ void TreeSum::build(const FilamentSet& filaments) {
   const FilamentView v = filaments.view();
   n_src_ = v.n;
   const long ns = static_cast<long>(v.n);
-  // OpenMP in the build only for a wake's worth of segments: a small set (the near wake's) costs
-  // less than a parallel region's start, the more so on an oversubscribed machine.
-  const bool parallel = v.n >= kParallelBuild;
   // Long segments split into equal pieces of at most split x the median length (exact: the
   // regularized kernel is additive over the pieces of a straight segment, header comment).
   Scratch& w = scratch_;
   std::vector<double>& len = w.len;
   len.resize(v.n);
-#ifdef VAWT_HAVE_OPENMP
-#pragma omp parallel for schedule(static) if (parallel)
-#endif
   for (long jl = 0; jl < ns; ++jl) {
     const auto j = static_cast<std::size_t>(jl);
     len[j] = std::sqrt(v.dx[j] * v.dx[j] + v.dy[j] * v.dy[j] + v.dz[j] * v.dz[j]);
@@ -401,9 +392,6 @@ void TreeSum::build(const FilamentSet& filaments) {
   std::vector<Item>& tmp = w.tmp;
   items.resize(n_);
   tmp.resize(n_);
-#ifdef VAWT_HAVE_OPENMP
-#pragma omp parallel for schedule(static) if (parallel)
-#endif
   for (long jl = 0; jl < ns; ++jl) {
     const auto j = static_cast<std::size_t>(jl);
     const std::size_t k = first[j + 1] - first[j];
@@ -429,9 +417,9 @@ void TreeSum::build(const FilamentSet& filaments) {
       hi[a] = std::max(hi[a], it.c[a]);
     }
   }
-  // Octree by breadth, a level at a time: the level's cells are partitioned into octants in
-  // parallel (disjoint ranges), then their children appended in order, so that a cell's children
-  // are contiguous and the levels are contiguous ranges of nodes_.
+  // Octree by breadth, a level at a time: the level's cells are partitioned into octants, then
+  // their children appended in order, so that a cell's children are contiguous and the levels are
+  // contiguous ranges of nodes_.
   std::vector<Cube>& cells = w.cubes;
   cells.clear();
   const double h0 = 0.5 * std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-12}) * 1.0001;
@@ -445,9 +433,6 @@ void TreeSum::build(const FilamentSet& filaments) {
     if (l0 == l1) break;
     const long nl = static_cast<long>(l1 - l0);
     starts.assign(l1 - l0, std::array<std::size_t, 9>{});
-#ifdef VAWT_HAVE_OPENMP
-#pragma omp parallel for schedule(dynamic, 1) if (parallel && nl > 1)
-#endif
     for (long ql = 0; ql < nl; ++ql) {
       const std::size_t k = l0 + static_cast<std::size_t>(ql);
       const std::size_t b = nodes_[k].begin, e = nodes_[k].end;
@@ -496,9 +481,6 @@ void TreeSum::build(const FilamentSet& filaments) {
   }
   if (level_begin.back() != nodes_.size()) level_begin.push_back(nodes_.size());
   const long nt = static_cast<long>(n_);
-#ifdef VAWT_HAVE_OPENMP
-#pragma omp parallel for schedule(static) if (parallel)
-#endif
   for (long il = 0; il < nt; ++il) {
     const auto i = static_cast<std::size_t>(il);
     const std::size_t j = items[i].j;
@@ -511,19 +493,16 @@ void TreeSum::build(const FilamentSet& filaments) {
     g_[i] = P[6][j];
     rcl_[i] = P[7][j];
   }
-  // Centres, radii and moments, a level at a time from the leaves up, each cell by one thread:
-  // a leaf from its pieces in tree order; a parent's box, rc_max, sum |alpha| and moments from
-  // its children's (the moments shifted from each child's centre Xc to the parent's X, t = Xc -
-  // X, y = yc + t: A += Ac + M0c x t, B += Bc + M0c t^T, S_q += Sc_q + Bc_q. t^T + t Bc_q.^T +
-  // M0c_q t t^T, exact), its radius from its pieces (exact, not a bound over the children's).
+  // Centres, radii and moments, a level at a time from the leaves up: a leaf from its pieces in
+  // tree order; a parent's box, rc_max, sum |alpha| and moments from its children's (the moments
+  // shifted from each child's centre Xc to the parent's X, t = Xc - X, y = yc + t: A += Ac + M0c x
+  // t, B += Bc + M0c t^T, S_q += Sc_q + Bc_q. t^T + t Bc_q.^T + M0c_q t t^T, exact), its radius
+  // from its pieces (exact, not a bound over the children's).
   moments_.assign(nodes_.size() * kMoments, 0.0);
   std::vector<std::array<double, 6>>& box = w.box;
   box.resize(nodes_.size());
   for (std::size_t lv = level_begin.size() - 1; lv-- > 0;) {
     const long l0 = static_cast<long>(level_begin[lv]), l1 = static_cast<long>(level_begin[lv + 1]);
-#ifdef VAWT_HAVE_OPENMP
-#pragma omp parallel for schedule(dynamic, 16) if (parallel && l1 - l0 > 16)
-#endif
     for (long kl = l0; kl < l1; ++kl) {
       const auto k = static_cast<std::size_t>(kl);
       Node& nd = nodes_[k];

@@ -76,13 +76,13 @@
 ///
 /// Threads: OpenMP over target groups (top target cells with local expansions; dynamic schedule);
 /// each target's sum is taken by one thread over its lists in tree order, so the result does not
-/// depend on the thread count, bit for bit. The build is deterministic too: the pieces are cut in
-/// parallel into fixed places, the octree is partitioned a level at a time (the level's cells in
-/// parallel, each by one thread), and the moments are computed a level at a time from the leaves
-/// up, each cell by one thread (OpenMP only from kParallelBuild segments on: a small set costs less
-/// than a parallel region's start). A leaf's moments are summed over its pieces; a parent's are
-/// its children's shifted to its centre (exact: y = y_c + t, t = X_c - X), its radius taken over
-/// its pieces (exact, not the bound over its children's).
+/// depend on the thread count, bit for bit. The build is serial: parallel, by levels, it was
+/// measured 1.5x faster on 2 idle cores but 5-8x slower on 2 oversubscribed ones (a level's
+/// barrier waits for a descheduled thread: 17-23 s of builds against 2.3-3.5 s serial on the
+/// 17-m reference run at load 5). The octree is built a level at a time and the moments from the
+/// leaves up: a leaf's summed over its pieces, a parent's its children's shifted to its centre
+/// (exact: y = y_c + t, t = X_c - X), its radius taken over its pieces (exact, not the bound over
+/// its children's).
 ///
 /// Usage:
 ///   vawt::aero::TreeSum tree({.theta = 0.5});

@@ -626,8 +626,12 @@ void VortexModel::step() {
       }
     }
   }
+  // u: the first x.size() columns of wake_u_, which grows by doubling (an Eigen resize would
+  // reallocate at every step as the wake grows)
   Eigen::Matrix3Xd& u = wake_u_;
-  u.setZero(3, static_cast<Eigen::Index>(x.size()));
+  const auto nw = static_cast<Eigen::Index>(x.size());
+  if (u.cols() < nw) u.resize(3, std::max(nw, 2 * u.cols()));
+  u.leftCols(nw).setZero();
   state_.interactions +=
       far_->add_velocities(x.data(), y.data(), z.data(), x.size(), u, params_.threads);
   if (near_far_) {

@@ -196,9 +196,11 @@ class VortexModel {
   /// hundred-odd filaments against thousands of nodes: about 8 % of a reference run's pair
   /// interactions if summed directly); null: near_ summed directly.
   std::unique_ptr<FarField> near_far_;
-  std::vector<double> wake_x_, wake_y_, wake_z_;  ///< the wake nodes convected, kept from step
-  Eigen::Matrix3Xd wake_u_;                       ///< to step (their memory reused) [m], [m/s]
-  long low_ = 0, high_ = 0;                       ///< Re clamping of the latest G evaluation
+  /// The wake nodes convected and their induced velocities, kept from step to step so that
+  /// their memory is reused (wake_u_: at least as many columns as nodes) [m], [m/s].
+  std::vector<double> wake_x_, wake_y_, wake_z_;
+  Eigen::Matrix3Xd wake_u_;
+  long low_ = 0, high_ = 0;  ///< Re clamping of the latest G evaluation
   /// Unit chord (toward the trailing edge) at each blade node of the last loads, inertial:
   /// [blade][node], the mean of the adjacent elements' chords (WakeOrigin::kTrailingEdge).
   std::vector<std::vector<Eigen::Vector3d>> node_chord_;
