@@ -348,14 +348,12 @@ void TreeSum::build(const FilamentSet& filaments) {
   ++stats_.builds;
   const FilamentView v = filaments.view();
   n_src_ = v.n;
-  const long ns = static_cast<long>(v.n);
   // Long segments split into equal pieces of at most split x the median length (exact: the
   // regularized kernel is additive over the pieces of a straight segment, header comment).
   Scratch& w = scratch_;
   std::vector<double>& len = w.len;
   len.resize(v.n);
-  for (long jl = 0; jl < ns; ++jl) {
-    const auto j = static_cast<std::size_t>(jl);
+  for (std::size_t j = 0; j < v.n; ++j) {
     len[j] = std::sqrt(v.dx[j] * v.dx[j] + v.dy[j] * v.dy[j] + v.dz[j] * v.dz[j]);
   }
   double lmax = 0.0;
@@ -392,8 +390,7 @@ void TreeSum::build(const FilamentSet& filaments) {
   std::vector<Item>& tmp = w.tmp;
   items.resize(n_);
   tmp.resize(n_);
-  for (long jl = 0; jl < ns; ++jl) {
-    const auto j = static_cast<std::size_t>(jl);
+  for (std::size_t j = 0; j < v.n; ++j) {
     const std::size_t k = first[j + 1] - first[j];
     const double f = 1.0 / static_cast<double>(k);
     for (std::size_t i = 0; i < k; ++i) {
@@ -431,14 +428,12 @@ void TreeSum::build(const FilamentSet& filaments) {
   for (int depth = 0; depth < kMaxDepth; ++depth) {
     const std::size_t l0 = level_begin.back(), l1 = nodes_.size();
     if (l0 == l1) break;
-    const long nl = static_cast<long>(l1 - l0);
     starts.assign(l1 - l0, std::array<std::size_t, 9>{});
-    for (long ql = 0; ql < nl; ++ql) {
-      const std::size_t k = l0 + static_cast<std::size_t>(ql);
+    for (std::size_t k = l0; k < l1; ++k) {
       const std::size_t b = nodes_[k].begin, e = nodes_[k].end;
       if (e - b <= opt_.leaf_size) continue;
       const Cube cell = cells[k];
-      std::array<std::size_t, 9>& start = starts[static_cast<std::size_t>(ql)];
+      std::array<std::size_t, 9>& start = starts[k - l0];
       auto octant = [&](const Item& it) {
         return static_cast<std::size_t>((it.c[0] >= cell.o[0] ? 1 : 0) |
                                         (it.c[1] >= cell.o[1] ? 2 : 0) |
@@ -480,9 +475,7 @@ void TreeSum::build(const FilamentSet& filaments) {
     }
   }
   if (level_begin.back() != nodes_.size()) level_begin.push_back(nodes_.size());
-  const long nt = static_cast<long>(n_);
-  for (long il = 0; il < nt; ++il) {
-    const auto i = static_cast<std::size_t>(il);
+  for (std::size_t i = 0; i < n_; ++i) {
     const std::size_t j = items[i].j;
     ax_[i] = P[0][j];
     ay_[i] = P[1][j];
@@ -502,9 +495,7 @@ void TreeSum::build(const FilamentSet& filaments) {
   std::vector<std::array<double, 6>>& box = w.box;
   box.resize(nodes_.size());
   for (std::size_t lv = level_begin.size() - 1; lv-- > 0;) {
-    const long l0 = static_cast<long>(level_begin[lv]), l1 = static_cast<long>(level_begin[lv + 1]);
-    for (long kl = l0; kl < l1; ++kl) {
-      const auto k = static_cast<std::size_t>(kl);
+    for (std::size_t k = level_begin[lv]; k < level_begin[lv + 1]; ++k) {
       Node& nd = nodes_[k];
       double* m = moments_.data() + k * kMoments;
       std::array<double, 6>& bx = box[k];  // lo x, y, z, hi x, y, z
