@@ -417,3 +417,68 @@ TEST(Wake, CosineElementSpacingPutsTheNodesAtTheClosedFormAndHelpsACoarseWing) {
     EXPECT_GT(cosine, ll) << ne << " elements";  // from above, like the uniform lattice
   }
 }
+
+namespace {
+
+/// Lift slope [1/rad] of the steady discrete lifting line that the lattice reduces to on the
+/// AR-8 wing: NE uniform horseshoe vortices on the bound line (semi-infinite straight trailing
+/// legs at the element ends, no core, no time stepping), each element's circulation
+/// Gamma_i = a0 c (U alpha - w_i) / 2 with the downwash w_i taken at the element's midpoint, and
+/// the lift summed over the elements. A leg of strength G at spanwise z_j induces
+/// G / (4 pi (z_i - z_j)) at z_i (half the infinite line's; Katz & Plotkin, Low-Speed
+/// Aerodynamics, 2nd ed., §12.2: the horseshoe element). Written independently of the model.
+double discrete_lifting_line_slope(int ne, double aspect_ratio, double a0) {
+  const double span = aspect_ratio, chord = 1.0, h = span / ne;
+  Eigen::MatrixXd M = Eigen::MatrixXd::Identity(ne, ne);
+  for (int i = 0; i < ne; ++i) {
+    const double zc = (i + 0.5) * h;
+    for (int j = 0; j < ne; ++j) {
+      const double za = j * h, zb = (j + 1) * h;
+      M(i, j) += 0.5 * chord * a0 / (4.0 * core::pi) * (1.0 / (zc - za) - 1.0 / (zc - zb));
+    }
+  }
+  const Eigen::VectorXd gamma =
+      M.partialPivLu().solve(Eigen::VectorXd::Constant(ne, 0.5 * chord * a0));  // per U alpha
+  return 2.0 * gamma.sum() * h / (chord * span);
+}
+
+}  // namespace
+
+TEST(Wake, FirstOrderElementConvergenceIsTheDiscreteLiftingLinesOwn) {
+  // Issue 10 item 2: where the lattice's first-order convergence in the elements comes from.
+  // The AR-8 wing's lift slope (wing_slope, free wake, Vatistas cores, time stepping) equals the
+  // steady discrete horseshoe lifting line of the same elements (written here independently) to
+  // 0.1 % at 6, 12 and 24 elements (measured: 5.1200 / 5.0070 / 4.9332 against 5.1248 / 5.0114 /
+  // 4.9365), while one refinement changes it by 1.5-2.3 %: the element error is the discrete
+  // lifting line's own (uniform elements, midpoint collocation, the tip's trailing vortex at the
+  // last node), not the core, the wake's convection or the time step. Asserted at 0.3 %, a
+  // fifth of the smallest refinement step, so a model whose element error had another source
+  // of that size fails. The discrete lifting line itself converges at first order toward the
+  // continuous one (errors 0.0539 / 0.0283 / 0.0146 /rad at 48 / 96 / 192 elements: ratios 1.90
+  // and 1.94, order 0.93 and 0.96): asserted as an observed order within 0.8-1.2 (a second-order
+  // scheme gives 2, a sqrt-tip error 0.5).
+  const double a0 = 2 * core::pi;
+  const double ll = lifting_line_slope(8.0, a0, 80);
+  double previous = 0.0;
+  for (int ne : {6, 12, 24}) {
+    const double model = wing_slope(ne, aero::ElementSpacing::kUniform);
+    const double discrete = discrete_lifting_line_slope(ne, 8.0, a0);
+    std::cout << "[ wing AR 8 ] " << ne << " elements: lattice " << model
+              << " /rad, discrete lifting line " << discrete << ", continuous " << ll << "\n";
+    EXPECT_REL_NEAR(model, discrete, 0.003, "the lattice against the discrete lifting line");
+    if (previous > 0.0) {
+      // measured 2.26 and 1.49 % of the finer value: at least 4 times the tolerance above
+      EXPECT_GT((previous - model) / model, 0.012) << ne << " elements";
+    }
+    previous = model;
+  }
+  const double e48 = discrete_lifting_line_slope(48, 8.0, a0) - ll;
+  const double e96 = discrete_lifting_line_slope(96, 8.0, a0) - ll;
+  const double e192 = discrete_lifting_line_slope(192, 8.0, a0) - ll;
+  std::cout << "[ discrete lifting line ] errors at 48 / 96 / 192 elements " << e48 << " " << e96
+            << " " << e192 << " /rad\n";
+  for (const double order : {std::log2(e48 / e96), std::log2(e96 / e192)}) {
+    EXPECT_GT(order, 0.8);
+    EXPECT_LT(order, 1.2);
+  }
+}
