@@ -136,6 +136,16 @@ void SaddlePointSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) cons
   x = perm_.transpose() * xp_;
 }
 
+void SaddlePointSolver::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const {
+  Bp_ = perm_ * B;
+  if (use_ldlt_) {
+    Xp_ = ldlt_.solve(Bp_);
+  } else {
+    Xp_ = lu_.solve(Bp_);
+  }
+  X = perm_.transpose() * Xp_;
+}
+
 Eigen::VectorXd SaddlePointSolver::solve(const Eigen::VectorXd& b) const {
   Eigen::VectorXd x;
   solve(b, x);

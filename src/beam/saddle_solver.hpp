@@ -54,6 +54,9 @@ class SaddlePointSolver {
   /// Solves S x = b (order: the system's yF, then its yD), reusing x's storage.
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+  /// Solves S X = B for every column of B at once (one CHOLMOD / UMFPACK call: the factor is
+  /// read once per block of columns, not once per column), reusing X's storage.
+  void solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const;
   /// True if the last factorization used CHOLMOD LDL^T, false if UMFPACK.
   bool used_ldlt() const { return use_ldlt_; }
   /// The matrix of the last factorization, in the original order.
@@ -70,6 +73,7 @@ class SaddlePointSolver {
   bool lu_analyzed_ = false;
   bool use_ldlt_ = false;
   mutable Eigen::VectorXd bp_, xp_;
+  mutable Eigen::MatrixXd Bp_, Xp_;
 };
 
 }  // namespace vawt::beam
