@@ -193,43 +193,49 @@ class PartialEigs : public Spectra::GenEigsSolver<ShiftInvertOp> {
 struct ClassSolver {
   beam::MixedSystem system;
   beam::SaddlePointSolver solver;
-  /// Continuation (SparseModalSolver::set_continuation): the D and F rows of the last solve's
+  /// Continuation (SparseModalSolver::set_continuation): the D rows of the last solve's
   /// eigenvectors (the wanted modes and kGuardModes above them; no columns: none yet), and how
   /// many modes the mirror-class split asked this class for last time (0: none yet).
-  Eigen::MatrixXcd basis_d, basis_f;
-  /// The bases of up to the last kHistory speeds (newest first) and those speeds [rad/s], for the
-  /// extrapolated start of continue_at.
-  std::vector<Eigen::MatrixXcd> hist_d, hist_f;
+  Eigen::MatrixXcd basis_d;
+  /// The eigenvectors (D rows, scaled to unit norm) and eigenvalues [1/s] of up to the last
+  /// kHistory speeds (newest first) and those speeds [rad/s], for the extrapolated start of
+  /// continue_at.
+  std::vector<Eigen::MatrixXcd> hist_d;
+  std::vector<Eigen::VectorXcd> hist_lambda;
   std::vector<double> hist_omega;
   int last_want = 0;
   void forget() {
     basis_d.resize(0, 0);
-    basis_f.resize(0, 0);
     hist_d.clear();
-    hist_f.clear();
+    hist_lambda.clear();
     hist_omega.clear();
   }
-  void remember(double omega, const Eigen::MatrixXcd& d, const Eigen::MatrixXcd& f);
+  void remember(double omega, const Eigen::MatrixXcd& d, const Eigen::VectorXcd& lambda);
   explicit ClassSolver(beam::MixedSystem s) : system(std::move(s)), solver(system) {}
 };
 
 /// Speeds kept for the extrapolated continuation start (3: quadratic extrapolation) [-].
 constexpr std::size_t kHistory = 3;
 
-void ClassSolver::remember(double omega, const Eigen::MatrixXcd& d, const Eigen::MatrixXcd& f) {
+void ClassSolver::remember(double omega, const Eigen::MatrixXcd& d,
+                           const Eigen::VectorXcd& lambda) {
+  if (!hist_d.empty() && hist_d.front().cols() != d.cols()) forget();
+  // unit norm, and the phase that makes the real and imaginary parts orthogonal with the real
+  // part the larger (x^T x real and positive): the imaginary part is then what Coriolis adds,
+  // not a copy of the real part, and continue_at's real basis keeps it
   basis_d = d;
-  basis_f = f;
-  if (!hist_d.empty() && hist_d.front().cols() != d.cols()) {
-    hist_d.clear();
-    hist_f.clear();
-    hist_omega.clear();
+  for (Eigen::Index j = 0; j < d.cols(); ++j) {
+    const std::complex<double> xx = d.col(j).transpose() * d.col(j);
+    const double n = d.col(j).norm();
+    if (n > 0.0)
+      basis_d.col(j) *= (std::abs(xx) > 0.0 ? std::polar(1.0, -0.5 * std::arg(xx)) : 1.0) / n;
   }
-  hist_d.insert(hist_d.begin(), d);
-  hist_f.insert(hist_f.begin(), f);
+  hist_d.insert(hist_d.begin(), basis_d);
+  hist_lambda.insert(hist_lambda.begin(), lambda);
   hist_omega.insert(hist_omega.begin(), omega);
   if (hist_d.size() > kHistory) {
     hist_d.pop_back();
-    hist_f.pop_back();
+    hist_lambda.pop_back();
     hist_omega.pop_back();
   }
 }
@@ -391,9 +397,10 @@ SpeedOperators factorize_at(ClassSolver& cs, double omega_rotor, const ModalSett
 /// their D and F rows become the system's continuation basis.
 std::vector<Mode> solve_at(ClassSolver& cs, int n_elem, double omega_rotor, int modes,
                            const ModalSettings& settings, double sigma, long& operations,
-                           bool remember) {
+                           bool remember, const SpeedOperators* factorized = nullptr) {
   const beam::MixedSystem& sys = cs.system;
-  const SpeedOperators ops = factorize_at(cs, omega_rotor, settings, sigma);
+  const SpeedOperators ops =
+      factorized != nullptr ? *factorized : factorize_at(cs, omega_rotor, settings, sigma);
   const SparseMatrix& C = ops.C;
   const SparseMatrix& Kd = ops.Kd;
   const std::string& where = ops.where;
@@ -437,12 +444,10 @@ std::vector<Mode> solve_at(ClassSolver& cs, int n_elem, double omega_rotor, int 
       const Eigen::MatrixXcd vec = eigs.vectors(keep, nD);
       std::vector<double> residual(keep.size());
       const BlockNorms norms(sys, Kd, C);
-      Eigen::MatrixXcd forces(sys.nF(), vec.cols());
       for (std::size_t j = 0; j < keep.size(); ++j) {
         const auto jj = static_cast<Eigen::Index>(j);
         Eigen::VectorXcd yF;
         residual[j] = eigenpair_residual(cs, Kd, C, norms, sigma, kept(jj), vec.col(jj), yF);
-        forces.col(jj) = yF;
         if (!(residual[j] <= kResidualLimit)) {
           double spacing = 0.0;
           for (Eigen::Index k = 0; k < kept.size(); ++k)
@@ -455,7 +460,7 @@ std::vector<Mode> solve_at(ClassSolver& cs, int n_elem, double omega_rotor, int 
               spacing);
         }
       }
-      if (remember) cs.remember(omega_rotor, vec, forces);
+      if (remember) cs.remember(omega_rotor, vec, kept);
       return make_modes(kept, vec, residual, sys.expand_D, n_elem, sigma);
     }
     if (attempt == 2 || ncv == n) {
@@ -473,70 +478,87 @@ std::vector<Mode> solve_at(ClassSolver& cs, int n_elem, double omega_rotor, int 
 constexpr int kGuardModes = 2;
 /// Backward error below which a continuation eigenpair counts as converged [-]. The Galerkin
 /// projection of the gyroscopic pencil (Hermitian at lambda = i omega) makes the eigenvalue error
-/// about the square of the eigenvector's: at 1e-8 the eigenvalues of the 17-m sweep (368
-/// elements, 0-120 rpm, 12 modes) agree with Spectra's (tolerance 1e-11) to 2.5e-11 relative,
-/// the same as at 1e-9 (the agreement is then the cold path's own error), with fewer steps; the
-/// attained floor of these pairs is about 1e-11 (the compliances' scale). Spectra's own pairs
-/// measure up to 1.5e-9 (kResidualLimit's comment).
-constexpr double kContinuationTolerance = 1e-8;
-/// The guard modes' backward error above which they are corrected too [-].
-constexpr double kGuardTolerance = 1e-6;
-/// Projection steps before a continuation gives up and the cold Arnoldi solve runs [-].
-constexpr int kContinuationSteps = 6;
+/// about the square of the eigenvector's: on the 17-m sweep (368 elements, 0-120 rpm by 1, 12
+/// modes) the frequencies agree with the cold path's (Spectra, tolerance 1e-11) to 3.3e-12
+/// relative at 1e-8, 1e-7 and 1e-6 alike (the cold path's own error; BENCHMARKS.md), while 1e-8
+/// sent 1 in 4 continuation solves near the mid-range crossings to a third step or to the cold
+/// solve. The shapes carry the backward error itself (1e-6 relative at most); the cold path
+/// accepts pairs up to kResidualLimit.
+constexpr double kContinuationTolerance = 1e-6;
+/// The guard modes' backward error above which the step is repeated [-]. The guards are not
+/// returned; they start the next speed, where a poor start costs a step, not accuracy. At 1e-6
+/// the 17-m sweep fell back to the cold solve 9 times, at 1e-4 never (same frequencies).
+constexpr double kGuardTolerance = 1e-4;
+/// Block steps before a continuation gives up and the cold Arnoldi solve runs [-].
+constexpr int kContinuationSteps = 3;
 
-/// A basis U (orthonormal columns) with the force rows UF of its columns, in preallocated
-/// storage: the first k columns are in use.
-struct ProjectionBasis {
-  Eigen::MatrixXcd U, UF;
+/// A real basis U of D vectors, M-orthonormal (U^T M U = I), with the force rows UF of its
+/// columns (K_FF UF + K_FD U = 0 for columns out of solves with S, and their combinations) and
+/// the products the projection and the residuals need (M U, K U = Kd U + K_DF UF, C U and
+/// K_FF UF + K_FD U), in preallocated storage: the first k columns are in use.
+struct RealBasis {
+  Eigen::MatrixXd U, UF, MU, KU, CU, FU;
   Eigen::Index k = 0;
-  ProjectionBasis(Eigen::Index nD, Eigen::Index nF, Eigen::Index capacity)
-      : U(nD, capacity), UF(nF, capacity) {}
+  RealBasis(Eigen::Index nD, Eigen::Index nF, Eigen::Index capacity)
+      : U(nD, capacity),
+        UF(nF, capacity),
+        MU(nD, capacity),
+        KU(nD, capacity),
+        CU(nD, capacity),
+        FU(nF, capacity) {}
 };
 
-/// Appends the columns of (td, tf) to the basis, orthonormal in U's columns: block classical
-/// Gram-Schmidt against the basis twice, then modified Gram-Schmidt among the new columns; a
-/// column whose norm falls below 1e-4 of its own is dropped (already in the span to that
-/// accuracy: keeping it would amplify the round-off of its F rows). The F rows follow the same
-/// linear combinations, so K_FF UF + K_FD U = 0 stays true to round-off.
-void extend_basis(ProjectionBasis& b, Eigen::MatrixXcd td, Eigen::MatrixXcd tf) {
-  const Eigen::VectorXd n0 = td.colwise().norm().transpose();
-  if (b.k > 0) {
-    for (int pass = 0; pass < 2; ++pass) {
-      const Eigen::MatrixXcd h = b.U.leftCols(b.k).adjoint() * td;
-      td.noalias() -= b.U.leftCols(b.k) * h;
-      tf.noalias() -= b.UF.leftCols(b.k) * h;
-    }
-  }
-  const Eigen::Index first_new = b.k;
+/// Appends the columns of (td, tf) M-orthonormally: classical Gram-Schmidt in the M inner
+/// product, twice, column by column (M u updated by linearity after its one product). A column
+/// whose M-norm falls below 1e-4 of its own is dropped (in the span already to that accuracy:
+/// keeping it would amplify the round-off of its F rows, whose equation the residual checks).
+/// Then the products of the new columns.
+void append_columns(RealBasis& b, const Eigen::MatrixXd& td, const Eigen::MatrixXd& tf,
+                    const beam::MixedSystem& sys, const SpeedOperators& ops) {
+  const Eigen::Index k0 = b.k;
+  const Eigen::MatrixXd Mt = sys.M * td;
+  Eigen::VectorXd u, f, Mu, h;
   for (Eigen::Index j = 0; j < td.cols() && b.k < b.U.cols(); ++j) {
-    if (!(n0(j) > 0.0) || !std::isfinite(n0(j))) continue;
-    Eigen::VectorXcd d = td.col(j), f = tf.col(j);
-    for (int pass = 0; pass < 2; ++pass) {  // against the columns appended in this call
-      for (Eigen::Index c = first_new; c < b.k; ++c) {
-        const std::complex<double> h = b.U.col(c).dot(d);
-        d -= h * b.U.col(c);
-        f -= h * b.UF.col(c);
-      }
+    u = td.col(j);
+    f = tf.col(j);
+    Mu = Mt.col(j);
+    const double n0 = std::sqrt(std::max(u.dot(Mu), 0.0));
+    if (!(n0 > 0.0) || !std::isfinite(n0)) continue;
+    for (int pass = 0; pass < 2 && b.k > 0; ++pass) {
+      h.noalias() = b.U.leftCols(b.k).transpose() * Mu;
+      u.noalias() -= b.U.leftCols(b.k) * h;
+      f.noalias() -= b.UF.leftCols(b.k) * h;
+      Mu.noalias() -= b.MU.leftCols(b.k) * h;
     }
-    const double n1 = d.norm();
-    if (!(n1 > 1e-4 * n0(j))) continue;
-    b.U.col(b.k) = d / n1;
+    const double n1 = std::sqrt(std::max(u.dot(Mu), 0.0));
+    if (!(n1 > 1e-8 * n0)) continue;
+    b.U.col(b.k) = u / n1;
     b.UF.col(b.k) = f / n1;
+    b.MU.col(b.k) = Mu / n1;
     ++b.k;
   }
+  const Eigen::Index kn = b.k - k0;
+  const auto U = b.U.middleCols(k0, kn);
+  const auto UF = b.UF.middleCols(k0, kn);
+  b.KU.middleCols(k0, kn).noalias() = ops.Kd * U;
+  b.KU.middleCols(k0, kn).noalias() += sys.K_FD.transpose() * UF;
+  b.CU.middleCols(k0, kn).noalias() = ops.C * U;
+  b.FU.middleCols(k0, kn).noalias() = sys.K_FF * UF;
+  b.FU.middleCols(k0, kn).noalias() += sys.K_FD * U;
 }
 
-/// Start vectors at omega from the bases of the last speeds: each mode of the newest basis is
-/// matched to the column of each older basis it is most parallel to (|cos| > 0.9, the phase
-/// aligned), and the matched vectors are extrapolated to omega by the Lagrange polynomial through
-/// their speeds (quadratic with three speeds). The modes vary smoothly with the speed away from
-/// crossings, so the start's residual drops from O(h) (the last vectors, h the speed step) to
-/// O(h^3); a mode without a clear match starts from its newest vector. The F rows follow the
-/// same linear combination, which keeps K_FF uF + K_FD u = 0.
-void extrapolated_start(const ClassSolver& cs, double omega, Eigen::MatrixXcd& Xd,
-                        Eigen::MatrixXcd& Xf) {
-  Xd = cs.hist_d.front();
-  Xf = cs.hist_f.front();
+/// Start vectors and eigenvalues at omega from the last speeds: each mode of the newest speed is
+/// matched to the mode of each older speed whose eigenvalue is nearest, if that one is clearly
+/// nearest (under a quarter of the distance to the next) and its vector parallel (|cos| > 0.9,
+/// the phase aligned; the vectors are stored with unit norm); vector and eigenvalue are then
+/// extrapolated to omega by the Lagrange polynomial through their speeds (quadratic with three
+/// speeds). The modes vary smoothly with the speed away from crossings, so the start's error
+/// drops from O(h) (the last vectors, h the speed step) to O(h^3); a mode without a clear match
+/// (near a crossing) starts from its newest vector.
+void extrapolated_start(const ClassSolver& cs, double omega, Eigen::MatrixXcd& X,
+                        Eigen::VectorXcd& lam) {
+  X = cs.hist_d.front();
+  lam = cs.hist_lambda.front();
   const std::size_t h = cs.hist_d.size();
   if (h < 2) return;
   // Lagrange weights at omega of the nodes hist_omega[0..h-1]
@@ -546,192 +568,215 @@ void extrapolated_start(const ClassSolver& cs, double omega, Eigen::MatrixXcd& X
       if (a != b) w[a] *= (omega - cs.hist_omega[b]) / (cs.hist_omega[a] - cs.hist_omega[b]);
     }
   }
-  for (Eigen::Index j = 0; j < Xd.cols(); ++j) {
-    const Eigen::VectorXcd x0 = cs.hist_d[0].col(j);
-    Eigen::VectorXcd d = w[0] * x0, f = w[0] * cs.hist_f[0].col(j);
+  std::vector<Eigen::Index> match(h);
+  std::vector<std::complex<double>> phase(h);
+  for (Eigen::Index j = 0; j < X.cols(); ++j) {
+    const auto x0 = cs.hist_d[0].col(j);
+    const std::complex<double> l0 = cs.hist_lambda[0](j);
     bool matched = true;
     for (std::size_t a = 1; a < h && matched; ++a) {
-      const Eigen::MatrixXcd& H = cs.hist_d[a];
+      const Eigen::VectorXcd& L = cs.hist_lambda[a];
       Eigen::Index best = -1;
-      double best_cos = 0.0;
-      std::complex<double> best_ip = 0.0;
-      for (Eigen::Index c = 0; c < H.cols(); ++c) {
-        const std::complex<double> ip = H.col(c).dot(x0);  // H_c^H x0
-        const double cs_ = std::abs(ip) / (H.col(c).norm() * x0.norm());
-        if (cs_ > best_cos) {
-          best_cos = cs_;
+      double d1 = 1e300, d2 = 1e300;
+      for (Eigen::Index c = 0; c < L.size(); ++c) {
+        const double d = std::abs(L(c) - l0);
+        if (d < d1) {
+          d2 = d1;
+          d1 = d;
           best = c;
-          best_ip = ip;
+        } else if (d < d2) {
+          d2 = d;
         }
       }
-      if (best < 0 || best_cos < 0.9) {
+      if (best < 0 || !(d1 < 0.25 * d2)) {
         matched = false;
         break;
       }
-      const std::complex<double> phase = best_ip / std::abs(best_ip);  // H_c phase to x0's
-      d += w[a] * phase * H.col(best);
-      f += w[a] * phase * cs.hist_f[a].col(best);
+      const std::complex<double> ip = cs.hist_d[a].col(best).dot(x0);  // H_c^H x0
+      if (!(std::norm(ip) > 0.81)) {
+        matched = false;
+        break;
+      }
+      match[a] = best;
+      phase[a] = ip / std::abs(ip);  // H_c's phase to x0's
     }
-    if (matched) {
-      Xd.col(j) = d;
-      Xf.col(j) = f;
+    if (!matched) continue;
+    X.col(j) *= w[0];
+    lam(j) = w[0] * l0;
+    for (std::size_t a = 1; a < h; ++a) {
+      X.col(j) += (w[a] * phase[a]) * cs.hist_d[a].col(match[a]);
+      lam(j) += w[a] * cs.hist_lambda[a](match[a]);
     }
   }
 }
 
-/// Continuation solve of one system: the `modes` modes nearest sigma from the basis of the last
-/// speed (cs.basis_d, cs.basis_f), by an iterative projection of the descriptor equations (a
-/// nonlinear Arnoldi method with residual inverse iteration: Neumaier, SIAM J. Numer. Anal. 22,
-/// 1985; Voss, BIT 44, 2004). Every basis vector u carries its force rows uF with
-/// K_FF uF + K_FD u = 0, so the condensed stiffness acts as K u = Kd u + K_DF uF without K_FF^-1
-/// (those two blocks do not depend on the speed). A step:
-///   1. Galerkin projection onto the basis U: (lambda^2 U^H M U + lambda U^H C U + U^H K U) y = 0,
-///      solved densely;
-///   2. the Ritz pairs nearest sigma (wanted + kGuardModes) and their backward errors in the
-///      unshifted descriptor equations (descriptor_backward_error, the cold path's check);
-///   3. done when every wanted pair is below kContinuationTolerance and oscillates; else each
-///      pair above it adds t = S(sigma)^-1 {0; r} (its D and F rows) to U: one factorization per
-///      speed, two real solves per correction.
-/// Returns false (and the caller solves cold) if a wanted mode does not oscillate, fewer modes
-/// than wanted appear, or kContinuationSteps steps do not converge.
-bool continue_at(ClassSolver& cs, int n_elem, double omega_rotor, int modes,
-                 const ModalSettings& settings, long& operations, std::vector<Mode>& out) {
+/// The real block S(sigma)^-1 {0; -(lambda M + C + sigma M) x} of complex pairs (lambda_j, x_j),
+/// x given as XX = [Re X, Im X]: the shift-invert operator applied to the states (x, lambda x),
+/// x / (lambda - sigma) for an exact eigenpair; its real and imaginary parts are the columns of
+/// td (D rows) and tf (F rows), in XX's order (S(sigma) is real). One multi-right-hand-side solve.
+void block_step(const ClassSolver& cs, const SpeedOperators& ops, double sigma,
+                const Eigen::MatrixXd& XX, const Eigen::VectorXcd& lam, Eigen::MatrixXd& td,
+                Eigen::MatrixXd& tf, long& operations) {
+  const beam::MixedSystem& sys = cs.system;
+  const Eigen::Index nF = sys.nF(), nD = sys.nD(), p = lam.size();
+  const Eigen::MatrixXd MX = sys.M * XX, CX = ops.C * XX;
+  Eigen::MatrixXd rhs(nF + nD, 2 * p), sol;
+  rhs.topRows(nF).setZero();
+  for (Eigen::Index j = 0; j < p; ++j) {
+    const double a = lam(j).real() + sigma, b = lam(j).imag();
+    // -((a + i b) M + C) (xr + i xi), real and imaginary parts
+    rhs.col(j).tail(nD) = -(a * MX.col(j) - b * MX.col(p + j) + CX.col(j));
+    rhs.col(p + j).tail(nD) = -(a * MX.col(p + j) + b * MX.col(j) + CX.col(p + j));
+  }
+  cs.solver.solve(rhs, sol);
+  operations += 2 * p;
+  td = sol.bottomRows(nD);
+  tf = sol.topRows(nF);
+}
+
+/// max_i |a_i + i b_i|^2 over two real columns.
+template <class A, class B>
+double max_abs2(const A& a, const B& b) {
+  return (a.cwiseAbs2() + b.cwiseAbs2()).maxCoeff();
+}
+
+/// Continuation solve of one system: the `modes` modes nearest sigma from the modes of the last
+/// speeds (wanted + kGuardModes, extrapolated in speed), by block shift-invert steps with the one
+/// factorization of S(sigma) at this speed and a Galerkin (Rayleigh-Ritz) projection of the
+/// gyroscopic equations. Every basis vector u comes out of a solve with S, so it carries its
+/// force rows uF with K_FF uF + K_FD u = 0, and the condensed stiffness acts as
+/// K u = Kd u + K_DF uF without K_FF^-1. A step:
+///   1. the block of the current pairs (x_j, lambda_j) through the shift-invert operator (one
+///      multi-right-hand-side solve, block_step), its real and imaginary parts appended
+///      M-orthonormally to a real basis U (the first step's block alone; later steps add to it);
+///   2. the projected problem (lambda^2 I + lambda U^T C U + U^T K U) y = 0 with U^T K U = R^T R
+///      (Cholesky; not positive definite, a divergence near: the cold solve answers) is the
+///      eigenproblem of the real skew-symmetric H = [0 R; -R^T -U^T C U] (H z = lambda z with
+///      z = {R y; lambda y}): i H is Hermitian, so the Ritz values lie on the imaginary axis, as
+///      the undamped rotor's eigenvalues do while K is positive definite;
+///   3. the Ritz pairs nearest sigma (wanted + guards) and their backward errors in the unshifted
+///      descriptor equations (the cold path's formula, descriptor_backward_error, on the pair's D
+///      and F rows, with the matrices themselves);
+///   4. done when every wanted pair is below kContinuationTolerance and every guard below
+///      kGuardTolerance, else the Ritz pairs make the next step's block.
+/// Returns false (and the caller solves cold, with this factorization) if the projected stiffness
+/// is not positive definite, fewer modes than wanted appear, or kContinuationSteps steps do not
+/// converge. A mode that does not oscillate (flutter) cannot pass: its eigenvalue is off the axis.
+bool continue_at(ClassSolver& cs, const SpeedOperators& ops, int n_elem, double omega_rotor,
+                 int modes, const ModalSettings& settings, long& operations,
+                 std::vector<Mode>& out) {
   const beam::MixedSystem& sys = cs.system;
   const double sigma = settings.shift;
-  const SpeedOperators ops = factorize_at(cs, omega_rotor, settings, sigma);
   const BlockNorms norms(sys, ops.Kd, ops.C);
   const Eigen::Index nF = sys.nF(), nD = sys.nD();
   const int keep_n = std::min<int>(modes + kGuardModes, static_cast<int>(cs.basis_d.cols()));
-  const Eigen::Index cap = static_cast<Eigen::Index>(keep_n) * (kContinuationSteps + 1);
-  ProjectionBasis basis(nD, nF, cap);
-  {
-    Eigen::MatrixXcd Xd, Xf;
-    extrapolated_start(cs, omega_rotor, Xd, Xf);
-    extend_basis(basis, std::move(Xd), std::move(Xf));
-  }
-  // products of the basis columns: K U (= Kd U + K_DF UF), C U, M U, and K_FF UF + K_FD U
-  Eigen::MatrixXcd KUs(nD, cap), CUs(nD, cap), MUs(nD, cap), FUs(nF, cap);
-  Eigen::MatrixXcd Kps(cap, cap), Cps(cap, cap), Mps(cap, cap);  // the projected matrices
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nF + nD), sol;
-  Eigen::Index k0 = 0;
+  Eigen::MatrixXcd X;
+  Eigen::VectorXcd lam;
+  extrapolated_start(cs, omega_rotor, X, lam);
+  Eigen::MatrixXd XX(nD, 2 * X.cols());  // [Re X, Im X]
+  XX.leftCols(X.cols()) = X.real();
+  XX.rightCols(X.cols()) = X.imag();
+  const std::complex<double> I(0.0, 1.0);
+  RealBasis basis(nD, nF, 2 * static_cast<Eigen::Index>(keep_n) * kContinuationSteps);
+  Eigen::MatrixXd td, tf, open_r;  // open_r: residuals r_D of the pairs not yet converged
   for (int step = 0; step < kContinuationSteps; ++step) {
-    // products and projections of the new columns only (extend_basis leaves the old ones)
-    const Eigen::Index k = basis.k, kn = k - k0;
-    if (k < modes) return false;
+    if (step == 0) {
+      block_step(cs, ops, sigma, XX, lam, td, tf, operations);
+    } else {
+      // corrections t = S(sigma)^-1 {0; r_D} (residual inverse iteration, Neumaier, SIAM J.
+      // Numer. Anal. 22, 1985): with x in the basis, the span of {x, T x} without the
+      // cancellation of T x - x / lambda
+      Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(nF + nD, open_r.cols()), sol;
+      rhs.bottomRows(nD) = open_r;
+      cs.solver.solve(rhs, sol);
+      operations += open_r.cols();
+      td = sol.bottomRows(nD);
+      tf = sol.topRows(nF);
+    }
+    append_columns(basis, td, tf, sys, ops);
+    const Eigen::Index k = basis.k;
+    if (k < 2 * modes) return false;
     const auto U = basis.U.leftCols(k);
-    const auto UF = basis.UF.leftCols(k);
-    const Eigen::MatrixXcd Un = basis.U.middleCols(k0, kn), UFn = basis.UF.middleCols(k0, kn);
-    KUs.middleCols(k0, kn) = mul(ops.Kd, Un) + mul_transposed(sys.K_FD, UFn);
-    CUs.middleCols(k0, kn) = mul(ops.C, Un);
-    MUs.middleCols(k0, kn) = mul(sys.M, Un);
-    FUs.middleCols(k0, kn) = mul(sys.K_FF, UFn) + mul(sys.K_FD, Un);
-    const auto KU = KUs.leftCols(k);
-    const auto CU = CUs.leftCols(k);
-    const auto MU = MUs.leftCols(k);
-    const auto FU = FUs.leftCols(k);
-    auto Kp = Kps.topLeftCorner(k, k);
-    auto Cp = Cps.topLeftCorner(k, k);
-    auto Mp = Mps.topLeftCorner(k, k);
-    Kp.rightCols(kn).noalias() = U.adjoint() * KU.rightCols(kn);
-    Cp.rightCols(kn).noalias() = U.adjoint() * CU.rightCols(kn);
-    Mp.rightCols(kn).noalias() = U.adjoint() * MU.rightCols(kn);
-    // Hermitian, skew-Hermitian and Hermitian in exact arithmetic (K, M symmetric, C skew)
-    Kp.bottomLeftCorner(kn, k0) = Kp.topRightCorner(k0, kn).adjoint();
-    Cp.bottomLeftCorner(kn, k0) = -Cp.topRightCorner(k0, kn).adjoint();
-    Mp.bottomLeftCorner(kn, k0) = Mp.topRightCorner(k0, kn).adjoint();
-    k0 = k;
-    // The projected gyroscopic problem (lambda^2 Mp + lambda Cp + Kp) y = 0 with Kp, Mp positive
-    // definite: z = {lambda y, y} solves the Hermitian-definite pencil
-    //     i [Cp Kp; -Kp 0] z = mu [Mp 0; 0 Kp] z,   lambda = i mu, mu real
-    // (the skew block matrix times i is Hermitian): the Ritz values lie on the imaginary axis, as
-    // the undamped rotor's eigenvalues do while K is positive definite. Kp not positive definite
-    // (softening beyond the stiffness: a divergence near) leaves the speed to the cold solve.
-    const Eigen::LLT<Eigen::MatrixXcd> llt_k(Kp.eval()), llt_m(Mp.eval());
-    if (llt_k.info() != Eigen::Success || llt_m.info() != Eigen::Success) return false;
-    const std::complex<double> I(0.0, 1.0);
-    Eigen::MatrixXcd H(2 * k, 2 * k), B = Eigen::MatrixXcd::Zero(2 * k, 2 * k);
-    H.topLeftCorner(k, k) = I * Cp;
-    H.topRightCorner(k, k) = I * Kp;
-    H.bottomLeftCorner(k, k) = -I * Kp;
-    H.bottomRightCorner(k, k).setZero();
-    B.topLeftCorner(k, k) = Mp;
-    B.bottomRightCorner(k, k) = Kp;
-    const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXcd> es(H, B);
+    Eigen::MatrixXd Kp = U.transpose() * basis.KU.leftCols(k);
+    Eigen::MatrixXd Cp = U.transpose() * basis.CU.leftCols(k);
+    // symmetric and skew in exact arithmetic (K, M symmetric, C skew); U^T M U = I
+    Kp = (0.5 * (Kp + Kp.transpose())).eval();
+    Cp = (0.5 * (Cp - Cp.transpose())).eval();
+    const Eigen::LLT<Eigen::MatrixXd> llt(Kp);
+    if (llt.info() != Eigen::Success) return false;
+    const Eigen::MatrixXd R = llt.matrixU();
+    Eigen::MatrixXcd Hc = Eigen::MatrixXcd::Zero(2 * k, 2 * k);  // i H
+    Hc.topRightCorner(k, k).imag() = R;
+    Hc.bottomLeftCorner(k, k).imag() = -R.transpose();
+    Hc.bottomRightCorner(k, k).imag() = -Cp;
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(Hc);
     if (es.info() != Eigen::Success) return false;
+    // i H z = mu z: lambda = -i mu; the positive-frequency members have mu < 0
     std::vector<Eigen::Index> pos;
     for (Eigen::Index q = 0; q < 2 * k; ++q) {
-      if (es.eigenvalues()(q) > 0.0) pos.push_back(q);
+      if (es.eigenvalues()(q) < 0.0) pos.push_back(q);
     }
-    auto lam_of = [&](Eigen::Index q) { return I * es.eigenvalues()(q); };
+    auto lam_of = [&](Eigen::Index q) { return -I * es.eigenvalues()(q); };
     std::stable_sort(pos.begin(), pos.end(), [&](Eigen::Index a, Eigen::Index b) {
       return std::abs(lam_of(a) - sigma) < std::abs(lam_of(b) - sigma);
     });
     if (static_cast<int>(pos.size()) < modes) return false;
     const int p = std::min<int>(keep_n, static_cast<int>(pos.size()));
-    Eigen::MatrixXcd Y(k, p);
-    Eigen::VectorXcd kept(p);
+    Eigen::MatrixXd YY(k, 2 * p);  // [Re Y, Im Y], y = z's lower half / lambda
+    lam.resize(p);
     for (int j = 0; j < p; ++j) {
-      kept(j) = lam_of(pos[static_cast<std::size_t>(j)]);
-      Y.col(j) = es.eigenvectors().col(pos[static_cast<std::size_t>(j)]).tail(k);
+      const Eigen::Index q = pos[static_cast<std::size_t>(j)];
+      lam(j) = lam_of(q);
+      const Eigen::VectorXcd y = es.eigenvectors().col(q).tail(k) / lam(j);
+      YY.col(j) = y.real();
+      YY.col(p + j) = y.imag();
     }
-    const Eigen::MatrixXcd X = U * Y, XF = UF * Y;
-    // the descriptor residuals of all p pairs: r_D = K_DF xF + (Kd + lambda C + lambda^2 M) x
-    const Eigen::MatrixXcd RD =
-        KU * Y + (CU * Y) * kept.asDiagonal() + (MU * Y) * kept.cwiseAbs2().asDiagonal() * (-1.0);
-    const Eigen::MatrixXcd RF = FU * Y;
+    XX.noalias() = U * YY;
+    const Eigen::MatrixXd XF = basis.UF.leftCols(k) * YY;
+    const Eigen::MatrixXd KX = basis.KU.leftCols(k) * YY;
+    const Eigen::MatrixXd CX = basis.CU.leftCols(k) * YY;
+    const Eigen::MatrixXd MX = basis.MU.leftCols(k) * YY;
+    const Eigen::MatrixXd FX = basis.FU.leftCols(k) * YY;
+    // the descriptor residuals of all p pairs: r_D = K_DF xF + (Kd + lambda C + lambda^2 M) x,
+    // r_F = K_FF xF + K_FD x; backward errors as descriptor_backward_error's
     std::vector<double> residual(static_cast<std::size_t>(p));
-    std::vector<int> open;
-    bool wanted_done = true;
+    bool done = true;
+    Eigen::VectorXd rr, ri;
+    open_r.resize(nD, 2 * p);
+    Eigen::Index n_open = 0;
     for (int j = 0; j < p; ++j) {
-      const double al = std::abs(kept(j));
-      auto inf = [](const auto& v) { return std::sqrt(v.cwiseAbs2().maxCoeff()); };
-      const double yF_norm = inf(XF.col(j));
-      const double d_norm = inf(X.col(j));
+      const std::complex<double> l = lam(j), l2 = l * l;
+      rr = KX.col(j) + l.real() * CX.col(j) - l.imag() * CX.col(p + j) + l2.real() * MX.col(j) -
+           l2.imag() * MX.col(p + j);
+      ri = KX.col(p + j) + l.real() * CX.col(p + j) + l.imag() * CX.col(j) +
+           l2.real() * MX.col(p + j) + l2.imag() * MX.col(j);
+      const double al = std::abs(l);
+      const double yF_norm = std::sqrt(max_abs2(XF.col(j), XF.col(p + j)));
+      const double d_norm = std::sqrt(max_abs2(XX.col(j), XX.col(p + j)));
       const double scale_F = norms.K_FF * yF_norm + norms.K_FD * d_norm;
       const double scale_D =
           norms.K_DF * yF_norm + (norms.Kd + al * norms.C + al * al * norms.M) * d_norm;
-      const double rF = scale_F > 0.0 ? inf(RF.col(j)) / scale_F : 0.0;
-      const double rD = scale_D > 0.0 ? inf(RD.col(j)) / scale_D : 0.0;
+      const double rF =
+          scale_F > 0.0 ? std::sqrt(max_abs2(FX.col(j), FX.col(p + j))) / scale_F : 0.0;
+      const double rD = scale_D > 0.0 ? std::sqrt(max_abs2(rr, ri)) / scale_D : 0.0;
       const double r = std::isfinite(std::max(rF, rD)) ? std::max(rF, rD) : 1e300;
       residual[static_cast<std::size_t>(j)] = r;
-      if (j < modes && !(r <= kContinuationTolerance)) wanted_done = false;
-      if (!(r <= (j < modes ? kContinuationTolerance : kGuardTolerance))) open.push_back(j);
-    }
-    if (wanted_done) {
-      for (int j = 0; j < modes; ++j) {
-        if (classify(kept(j)) != ModeKind::oscillatory) return false;
-      }
-      cs.remember(omega_rotor, X, XF);
-      Eigen::VectorXcd lam_w = kept.head(modes);
-      residual.resize(static_cast<std::size_t>(modes));
-      out = make_modes(lam_w, X.leftCols(modes), residual, sys.expand_D, n_elem, sigma);
-      return true;
-    }
-    // corrections t = S(sigma)^-1 {0; r}, r = Q(lambda) x the D rows of the descriptor residual
-    Eigen::MatrixXcd td(nD, static_cast<Eigen::Index>(open.size()));
-    Eigen::MatrixXcd tf(nF, td.cols());
-    for (std::size_t q = 0; q < open.size(); ++q) {
-      const int j = open[q];
-      const Eigen::VectorXcd r = RD.col(j);
-      for (int part = 0; part < 2; ++part) {
-        if (part == 0) {
-          rhs.tail(nD) = r.real();
-        } else {
-          rhs.tail(nD) = r.imag();
-        }
-        cs.solver.solve(rhs, sol);
-        ++operations;
-        const auto qq = static_cast<Eigen::Index>(q);
-        if (part == 0) {
-          td.col(qq).real() = sol.tail(nD);
-          tf.col(qq).real() = sol.head(nF);
-        } else {
-          td.col(qq).imag() = sol.tail(nD);
-          tf.col(qq).imag() = sol.head(nF);
-        }
+      if (!(r <= (j < modes ? kContinuationTolerance : kGuardTolerance))) {
+        done = false;
+        open_r.col(n_open++) = rr;
+        open_r.col(n_open++) = ri;
       }
     }
-    extend_basis(basis, std::move(td), std::move(tf));
+    open_r.conservativeResize(nD, n_open);
+    if (!done) continue;
+    X.resize(nD, p);
+    X.real() = XX.leftCols(p);
+    X.imag() = XX.rightCols(p);
+    cs.remember(omega_rotor, X, lam);
+    Eigen::VectorXcd lam_w = lam.head(modes);
+    residual.resize(static_cast<std::size_t>(modes));
+    out = make_modes(lam_w, X.leftCols(modes), residual, sys.expand_D, n_elem, sigma);
+    return true;
   }
   return false;
 }
@@ -745,18 +790,25 @@ bool continue_at(ClassSolver& cs, int n_elem, double omega_rotor, int modes,
 /// of the eigenvalues (for the oscillating modes, at +-i omega, the order in |lambda - sigma| is
 /// the same), with two extra modes, and the result re-sorted about settings.shift.
 std::vector<Mode> solve_system(ClassSolver& cs, int n_elem, double omega_rotor, int modes,
-                               const ModalSettings& settings, long& operations, bool remember) {
+                               const ModalSettings& settings, long& operations, bool remember,
+                               int& continued) {
   const int cap = static_cast<int>(cs.system.nD() - 1);
+  // with continuation: this speed's factorization, shared by the continuation and the cold solve
+  std::unique_ptr<SpeedOperators> ops;
   if (!remember) {
     cs.forget();
   } else if (cs.basis_d.cols() >= std::min(modes + kGuardModes, cap)) {
+    ops = std::make_unique<SpeedOperators>(factorize_at(cs, omega_rotor, settings, settings.shift));
     std::vector<Mode> out;
-    if (continue_at(cs, n_elem, omega_rotor, modes, settings, operations, out)) return out;
+    if (continue_at(cs, *ops, n_elem, omega_rotor, modes, settings, operations, out)) {
+      ++continued;
+      return out;
+    }
   }
   try {
     const int asked = remember ? std::min(modes + kGuardModes, cap) : modes;
-    std::vector<Mode> out =
-        solve_at(cs, n_elem, omega_rotor, asked, settings, settings.shift, operations, remember);
+    std::vector<Mode> out = solve_at(cs, n_elem, omega_rotor, asked, settings, settings.shift,
+                                     operations, remember, ops.get());
     if (static_cast<int>(out.size()) > modes) out.resize(static_cast<std::size_t>(modes));
     return out;
   } catch (const ResidualFailure& f) {
@@ -803,7 +855,7 @@ ModalResult SparseModalSolver::solve(double omega_rotor, const ModalSettings& se
   auto dist = [sigma](const Mode& m) { return std::abs(m.lambda - sigma); };
   if (!(settings.use_symmetry && impl_->symmetric)) {
     res.modes = solve_system(impl_->get(impl_->whole, 0), n_elem, omega_rotor, settings.modes,
-                             settings, res.operations, impl_->continuation);
+                             settings, res.operations, impl_->continuation, res.continued);
   } else {
     // Mirror classes: ask each for a bit over half the modes; if a class's farthest mode lies
     // nearer the shift than the union's settings.modes-th it may hide more modes before it: ask
@@ -823,7 +875,7 @@ ModalResult SparseModalSolver::solve(double omega_rotor, const ModalSettings& se
         want[c] = std::min(want[c], cap);
         if (stale[c]) {
           got[c] = solve_system(*cls[c], n_elem, omega_rotor, want[c], settings, res.operations,
-                                impl_->continuation);
+                                impl_->continuation, res.continued);
         }
         stale[c] = false;
       }

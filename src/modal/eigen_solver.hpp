@@ -87,6 +87,8 @@ struct ModalResult {
   std::vector<Mode> modes;   ///< ascending in |lambda - shift| (in omega when all oscillate
                              ///< and the shift is 0)
   long operations = 0;       ///< operator applications (saddle-point solves) used [-]
+  int continued = 0;  ///< systems (mirror classes, or the whole) answered by the continuation
+                      ///< (SparseModalSolver::set_continuation), not by a cold Arnoldi solve [-]
   /// The first mode that is not oscillatory, or oscillatory if all are (the speed's status).
   ModeKind status() const;
 };
@@ -112,14 +114,18 @@ class SparseModalSolver {
   ModalResult solve(double omega_rotor, const ModalSettings& settings);
 
   /// Continuation over a sequence of nearby solves (a speed sweep). When on, a solve first
-  /// tries an iterative projection of the descriptor equations onto the previous speeds' modes
-  /// (extrapolated in speed) and their residual-inverse-iteration corrections, with the one
-  /// factorization of S(sigma) per speed (eigen_solver.cpp, continue_at); it accepts the modes
-  /// when every wanted pair's backward error in the unshifted descriptor equations is below 1e-8,
-  /// and otherwise (no basis yet, a mode not oscillating, no convergence) runs the cold Arnoldi
-  /// solve, which then starts the next basis. The eigenpairs agree with a cold solve to the
-  /// tolerances, not bit for bit: a result depends on the solves since the last call of
-  /// set_continuation (which forgets the previous modes either way).
+  /// tries block shift-invert steps from the previous speeds' modes (wanted + 2 guards, their
+  /// vectors and eigenvalues extrapolated in speed): one multi-right-hand-side solve with this
+  /// speed's factorization of S(sigma), a Rayleigh-Ritz projection of the gyroscopic equations
+  /// onto the real and imaginary parts of the result, then residual-inverse-iteration
+  /// corrections if needed (eigen_solver.cpp, continue_at). It accepts the modes when every
+  /// wanted pair's backward error in the unshifted descriptor equations is below 1e-6 and every
+  /// guard's below 1e-4, and otherwise (no modes yet, K not positive definite on the basis, no
+  /// convergence in 3 steps) runs the cold Arnoldi solve with the same factorization, which then
+  /// starts the next speed. ModalResult::continued counts the systems so answered. The
+  /// eigenvalues agree with a cold solve to the tolerances' square (1e-11 measured), not bit for
+  /// bit: a result depends on the solves since the last call of set_continuation (which forgets
+  /// the previous modes either way).
   void set_continuation(bool on);
 
  private:

@@ -39,12 +39,15 @@ struct CampbellSettings {
   /// skipped and the result keeps the speeds solved before the first skipped one. Null: never.
   const std::atomic<bool>* stop = nullptr;
   /// Continuation over the speeds (SparseModalSolver::set_continuation): each run of
-  /// continuation_chunk consecutive speeds starts cold and continues from the previous speed's
-  /// modes; the runs are independent, so the results do not depend on the thread count. Off by
-  /// default: measured slower than the cold sweep on the 17-m blade (BENCHMARKS.md), though the
-  /// eigenvalues agree to 1e-10.
+  /// continuation_chunk consecutive speeds starts cold and continues from the previous speeds'
+  /// modes (block shift-invert steps and a Rayleigh-Ritz projection, with the residual checks;
+  /// a speed that fails them is solved cold); the runs are independent, so the results do not
+  /// depend on the thread count. Off by default (the cold path is the reference): measured about
+  /// 1.7x faster on the 17-m sweep, eigenvalues equal to 1e-11 (BENCHMARKS.md).
   bool continuation = false;
-  int continuation_chunk = 16;  ///< speeds per continuation run [-]
+  /// Speeds per continuation run [-]: each run starts with a cold solve; 31 makes the 121-speed
+  /// sweep 4 runs, 2 per thread on 2 threads.
+  int continuation_chunk = 31;
   /// Hand back every speed's solved modes, shapes included (CampbellResult::modes): the sweep
   /// holds them until tracking anyway, so asking costs no solve and no extra peak memory; off,
   /// the result is the same less that field.

@@ -143,19 +143,22 @@ TEST(Engine, AsymmetricBladeUsesTheWholeSystem) {
 }
 
 TEST(Campbell, ContinuationEqualsTheColdSweep) {
-  // The continuation path (eigen_solver.cpp, continue_at) against the cold Arnoldi path on the
-  // same sweep: the shell blade with every coupling and Coriolis on, 0-120 rpm by 2 (runs of 16
-  // speeds: 15 of every 16 speeds come from the projection), 10 tracked modes + 2. Issue 12: equal
-  // to 1e-8. The projection stops at a backward error of 1e-8, whose eigenvalue error is about
-  // its square (Hermitian structure at lambda = i omega); the 1e-8 here is the issue's bound and
-  // holds with a margin (2.5e-11 measured on 368 elements). A wrong subspace (a mode missed,
-  // another one taken in its place) shifts a frequency by the mode spacing, percents.
+  // The continuation path (eigen_solver.cpp, continue_at: block shift-invert steps from the
+  // previous speeds' modes, Rayleigh-Ritz, residual checks) against the cold Arnoldi path on the
+  // same sweep: the shell blade with every coupling and Coriolis on, 100-180 rpm by 2 (runs of 31
+  // and 10 speeds: all but the first of a run may come from the continuation; two tracked modes
+  // cross at 148 rpm and two at 176), 10 tracked modes + 2.
+  // Issue 12: equal to 1e-8. The continuation stops at a backward error of 1e-6, whose eigenvalue
+  // error is about its square (Hermitian structure at lambda = i omega); the 1e-8 here is the
+  // issue's bound and holds with a margin (3.3e-12 measured on 368 elements). A wrong subspace (a
+  // mode missed, another one taken in its place) shifts a frequency by the mode spacing, percents.
   const beam::BeamModel m = test::sandia_shell_model(96);
   modal::CampbellSettings cs;
-  for (double r : modal::sweep_speeds(0, 120, 2))
+  for (double r : modal::sweep_speeds(100, 180, 2))
     cs.rotor_speeds.push_back(core::rpm_to_rad_s(r));
   cs.modal.modes = 10;
   cs.threads = 1;
+  cs.keep_modes = true;
   const auto cold = modal::campbell_sweep(m, cs);
   cs.continuation = true;
   const auto warm = modal::campbell_sweep(m, cs);
@@ -171,6 +174,26 @@ TEST(Campbell, ContinuationEqualsTheColdSweep) {
       EXPECT_EQ(warm.tracked[j].kind[k], cold.tracked[j].kind[k]);
     }
   }
+  // The range must hold a crossing of two tracked modes (their order in frequency swaps), or the
+  // comparison would not show that the continuation follows modes through one.
+  bool crossing = false;
+  for (std::size_t a = 0; a < cold.tracked.size(); ++a) {
+    for (std::size_t b = a + 1; b < cold.tracked.size(); ++b) {
+      const auto& wa = cold.tracked[a].omega;
+      const auto& wb = cold.tracked[b].omega;
+      for (std::size_t k = 1; k < wa.size(); ++k)
+        crossing = crossing || (wa[k - 1] - wb[k - 1]) * (wa[k] - wb[k]) < 0.0;
+    }
+  }
+  EXPECT_TRUE(crossing);
+  // and the fast path must be what answered: of the 2 x 39 class solves after the runs' cold
+  // starts, all 78 were continued when this was written; 90 % leaves room for a few fallbacks
+  int continued = 0;
+  for (const auto& r : warm.modes)
+    continued += r.continued;
+  for (const auto& r : cold.modes)
+    EXPECT_EQ(r.continued, 0);
+  EXPECT_GE(continued, 70);
   // and the continuation runs are independent of the thread count: bitwise equal
   cs.threads = 2;
   const auto warm2 = modal::campbell_sweep(m, cs);
@@ -182,14 +205,16 @@ TEST(Campbell, ContinuationEqualsTheColdSweep) {
 
 TEST(Engine, ContinuationFallsBackToTheColdSolveAtADivergence) {
   // Past the softening divergence (tests/modal/verification_validity.cpp) K is indefinite: the
-  // projection declines (its Hermitian-definite form needs K > 0) and the cold solve, with its
-  // classification, answers. The result must be the cold result: same kinds, same eigenvalues.
+  // continuation declines (its projected stiffness must be positive definite, and its Ritz values
+  // lie on the imaginary axis) and the cold solve, with its classification, answers. The result
+  // must be the cold result: same kinds, same eigenvalues.
   const beam::BeamModel m = test::sandia_shell_model(24);
   modal::ModalSettings ms;
   ms.modes = 6;
   modal::SparseModalSolver cold(m), warm(m);
   warm.set_continuation(true);
   bool saw_unstable = false;
+  int continued = 0;
   for (double rpm = 0.0; rpm <= 3000.0; rpm += 100.0) {
     const double omega = core::rpm_to_rad_s(rpm);
     const auto a = cold.solve(omega, ms);
@@ -212,6 +237,15 @@ TEST(Engine, ContinuationFallsBackToTheColdSolveAtADivergence) {
       EXPECT_LT(best, 1e-8 * std::abs(a.modes[i].lambda)) << rpm << " rpm, mode " << i + 1;
       saw_unstable = saw_unstable || a.modes[i].kind != modal::ModeKind::oscillatory;
     }
+    // an unstable mode is never the continuation's (its Ritz values lie on the imaginary axis):
+    // at an unstable speed the mirror class holding it fell back to the cold solve (the other
+    // class may be continued), so at most one of the two classes was continued
+    if (a.status() != modal::ModeKind::oscillatory) {
+      EXPECT_LT(b.continued, 2) << rpm << " rpm";
+    }
+    continued += b.continued;
   }
   EXPECT_TRUE(saw_unstable) << "the sweep must reach the divergence for this test to mean anything";
+  EXPECT_GT(continued, 0)
+      << "the continuation must answer somewhere for this test to mean anything";
 }
