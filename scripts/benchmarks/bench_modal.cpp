@@ -1,14 +1,17 @@
 // Modal-engine benchmark (issue "Foundation and the modal engine", Speed):
 //  1. the full 17-m Campbell sweep: configs/sandia-17m.yaml, 368 elements, 0-120 rpm in 1-rpm
-//     steps, 10 tracked modes, Coriolis on, with 1 and 2 threads (best of 3), cold Arnoldi at
-//     every speed and with continuation (CampbellSettings::continuation, issue 12), each sweep
-//     compared with the 1-thread cold one (frequencies, damping, labels, tracking);
+//     steps, 10 tracked modes, Coriolis on, with 1 and 2 threads (5 runs each), cold Arnoldi at
+//     every speed and with continuation (CampbellSettings::continuation, issue 12) alternated,
+//     wall and CPU time per sweep and their ratio, each sweep compared with the 1-thread cold
+//     one (frequencies, damping, labels, tracking);
 //  2. the dense reference (condensed K, Eigen::EigenSolver on the 2n state matrix) against the
 //     sparse engine at one speed, on growing meshes until a dense solve takes about a minute.
 // Prints the figures that go into BENCHMARKS.md.
 //   bench_modal [DENSE_BUDGET_S] [sweep]   (sweep: only the 1-thread sweeps, cold then
 //   continuation)
+#include <sys/resource.h>
 #include <algorithm>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -28,6 +31,13 @@ namespace {
 double seconds(clock_type::time_point t0) {
   return std::chrono::duration<double>(clock_type::now() - t0).count();
 }
+/// CPU time of the process so far (user + sys, all threads) [s].
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -40,32 +50,33 @@ int main(int argc, char** argv) {
     cs.rotor_speeds.push_back(core::rpm_to_rad_s(r));
   cs.modal.modes = 10;
   cs.modal.coriolis = true;
+  cs.keep_modes = true;  // for the count of continued solves (no extra solve)
   std::printf("Campbell sweep: %d elements, %zu speeds, %d modes (+%d tracking), Coriolis on\n",
               model.elements(), modal::sweep_speeds(0, 120, 1).size(), cs.modal.modes,
               cs.extra_modes);
   // argv[2] == "sweep": the sweep only, 1 thread (cold, then continuation, back to back)
   const bool sweep_only = argc > 2 && std::string(argv[2]) == "sweep";
-  std::vector<std::pair<int, bool>> runs{{1, false}, {1, true}, {2, false}, {2, true}};
-  if (sweep_only) runs.resize(2);
+  const int reps = 5;
   modal::CampbellResult reference;
-  for (const auto& [threads, continuation] : runs) {
+  // One configuration (threads, continuation): `reps` sweeps; wall times and process CPU times
+  // (user + sys, all threads) per sweep, sorted.
+  struct Timing {
+    std::vector<double> wall, cpu;
+    modal::CampbellResult res;
+  };
+  auto run = [&](int threads, bool continuation, Timing& t) {
     cs.threads = threads;
     cs.continuation = continuation;
-    std::vector<double> t;
-    modal::CampbellResult res;
-    for (int rep = 0; rep < 3; ++rep) {
-      const auto t0 = clock_type::now();
-      res = modal::campbell_sweep(model, cs);
-      t.push_back(seconds(t0));
-      if (res.tracked.size() != 10) return 1;
-    }
-    std::sort(t.begin(), t.end());
-    std::printf("  %s, threads %d: best %.3f s, median %.3f s (%.1f ms per speed per thread)",
-                continuation ? "continuation" : "cold Arnoldi", threads, t[0], t[1],
-                1e3 * t[0] * threads / 121.0);
-    if (threads == 1 && !continuation) reference = res;
-    // against the 1-thread cold sweep: largest relative frequency difference, largest damping
-    // difference, and whether every tracked mode has the same labels and indices
+    const auto t0 = clock_type::now();
+    const double c0 = cpu_seconds();
+    t.res = modal::campbell_sweep(model, cs);
+    t.cpu.push_back(cpu_seconds() - c0);
+    t.wall.push_back(seconds(t0));
+    return t.res.tracked.size() == 10;
+  };
+  // against the 1-thread cold sweep: largest relative frequency difference, largest damping
+  // difference, and whether every tracked mode has the same labels and indices
+  auto compare = [&](const modal::CampbellResult& res) {
     double df = 0.0, dz = 0.0;
     bool same = true;
     for (std::size_t j = 0; j < res.tracked.size(); ++j) {
@@ -79,6 +90,31 @@ int main(int argc, char** argv) {
     }
     std::printf("; vs 1-thread cold: max rel. frequency diff %.1e, max damping diff %.1e, %s\n", df,
                 dz, same ? "labels and tracking identical" : "LABELS OR TRACKING DIFFER");
+  };
+  for (int threads : sweep_only ? std::vector<int>{1} : std::vector<int>{1, 2}) {
+    // cold and continuation sweeps alternated, so that both see the same machine load
+    Timing t[2];
+    for (int rep = 0; rep < reps; ++rep) {
+      for (int path = 0; path < 2; ++path) {
+        if (!run(threads, path == 1, t[path])) return 1;
+      }
+    }
+    if (threads == 1) reference = t[0].res;
+    for (int path = 0; path < 2; ++path) {
+      std::sort(t[path].wall.begin(), t[path].wall.end());
+      std::sort(t[path].cpu.begin(), t[path].cpu.end());
+      std::printf("  %s, threads %d: wall best %.3f s, median %.3f s; CPU median %.3f s",
+                  path == 1 ? "continuation" : "cold Arnoldi", threads, t[path].wall[0],
+                  t[path].wall[reps / 2], t[path].cpu[reps / 2]);
+      compare(t[path].res);
+    }
+    std::printf("  threads %d: continuation / cold, medians: wall %.2f, CPU %.2f\n", threads,
+                t[1].wall[reps / 2] / t[0].wall[reps / 2], t[1].cpu[reps / 2] / t[0].cpu[reps / 2]);
+    int continued = 0;
+    for (const auto& r : t[1].res.modes)
+      continued += r.continued;
+    std::printf("  continuation: %d of %zu class solves continued\n", continued,
+                2 * t[1].res.modes.size());
     std::fflush(stdout);
   }
   if (sweep_only) return 0;
