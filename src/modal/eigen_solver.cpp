@@ -481,13 +481,13 @@ constexpr int kGuardModes = 2;
 /// about the square of the eigenvector's: on the 17-m sweep (368 elements, 0-120 rpm by 1, 12
 /// modes) the frequencies agree with the cold path's (Spectra, tolerance 1e-11) to 3.3e-12
 /// relative at 1e-8, 1e-7 and 1e-6 alike (the cold path's own error; BENCHMARKS.md), while 1e-8
-/// sent 1 in 4 continuation solves near the mid-range crossings to a third step or to the cold
-/// solve. The shapes carry the backward error itself (1e-6 relative at most); the cold path
-/// accepts pairs up to kResidualLimit.
+/// sent 19 of its 234 continuation solves (near the mid-range crossings) to the cold solve. The
+/// shapes carry the backward error itself (1e-6 relative at most); the cold path accepts pairs up
+/// to kResidualLimit.
 constexpr double kContinuationTolerance = 1e-6;
 /// The guard modes' backward error above which the step is repeated [-]. The guards are not
 /// returned; they start the next speed, where a poor start costs a step, not accuracy. At 1e-6
-/// the 17-m sweep fell back to the cold solve 9 times, at 1e-4 never (same frequencies).
+/// the 17-m sweep fell back to the cold solve 3 times, at 1e-4 never (same frequencies).
 constexpr double kGuardTolerance = 1e-4;
 /// Block steps before a continuation gives up and the cold Arnoldi solve runs [-].
 constexpr int kContinuationSteps = 3;
@@ -510,9 +510,10 @@ struct RealBasis {
 
 /// Appends the columns of (td, tf) M-orthonormally: classical Gram-Schmidt in the M inner
 /// product, twice, column by column (M u updated by linearity after its one product). A column
-/// whose M-norm falls below 1e-4 of its own is dropped (in the span already to that accuracy:
-/// keeping it would amplify the round-off of its F rows, whose equation the residual checks).
-/// Then the products of the new columns.
+/// whose M-norm falls below 1e-8 of its own is dropped (in the span already to round-off: keeping
+/// it would amplify the round-off of its F rows, whose equation the residual checks; a
+/// correction keeps most of its norm, and the imaginary part of a mode near rest, of the order of
+/// Omega / omega, is kept). Then the products of the new columns.
 void append_columns(RealBasis& b, const Eigen::MatrixXd& td, const Eigen::MatrixXd& tf,
                     const beam::MixedSystem& sys, const SpeedOperators& ops) {
   const Eigen::Index k0 = b.k;
@@ -646,9 +647,10 @@ double max_abs2(const A& a, const B& b) {
 /// gyroscopic equations. Every basis vector u comes out of a solve with S, so it carries its
 /// force rows uF with K_FF uF + K_FD u = 0, and the condensed stiffness acts as
 /// K u = Kd u + K_DF uF without K_FF^-1. A step:
-///   1. the block of the current pairs (x_j, lambda_j) through the shift-invert operator (one
-///      multi-right-hand-side solve, block_step), its real and imaginary parts appended
-///      M-orthonormally to a real basis U (the first step's block alone; later steps add to it);
+///   1. first step: the block of the start pairs (x_j, lambda_j) through the shift-invert
+///      operator (one multi-right-hand-side solve, block_step); later steps: the corrections
+///      S(sigma)^-1 {0; r_D} of the pairs not yet converged (one solve); the real and imaginary
+///      parts appended M-orthonormally to a real basis U;
 ///   2. the projected problem (lambda^2 I + lambda U^T C U + U^T K U) y = 0 with U^T K U = R^T R
 ///      (Cholesky; not positive definite, a divergence near: the cold solve answers) is the
 ///      eigenproblem of the real skew-symmetric H = [0 R; -R^T -U^T C U] (H z = lambda z with
@@ -658,7 +660,7 @@ double max_abs2(const A& a, const B& b) {
 ///      descriptor equations (the cold path's formula, descriptor_backward_error, on the pair's D
 ///      and F rows, with the matrices themselves);
 ///   4. done when every wanted pair is below kContinuationTolerance and every guard below
-///      kGuardTolerance, else the Ritz pairs make the next step's block.
+///      kGuardTolerance, else the next step corrects the others.
 /// Returns false (and the caller solves cold, with this factorization) if the projected stiffness
 /// is not positive definite, fewer modes than wanted appear, or kContinuationSteps steps do not
 /// converge. A mode that does not oscillate (flutter) cannot pass: its eigenvalue is off the axis.
