@@ -126,8 +126,9 @@ struct AeroParams {
   DynamicStallParams dynamic_stall;
   int threads = 0;  ///< OpenMP threads (0: default) [-]
   /// The older wake's velocity sum: the tree by default, at theta 0.8 at the wake's nodes and
-  /// 0.3 at the load points; on the 17-m reference run it is 7.5x faster than the direct sum
-  /// with CP per revolution within 0.36 % and the equator loads within 0.8 % (BENCHMARKS.md).
+  /// 0.3 at the load points; on the 17-m reference run it is 6.2-6.8x faster than the direct
+  /// sum on 2 cores with CP per revolution within 0.36 % and the equator loads within 0.8 %
+  /// (BENCHMARKS.md).
   WakeSum wake_sum = WakeSum::kTree;
   double wake_theta = 0.8;  ///< the tree's opening parameter theta at the wake's nodes [-]
   /// The tree's opening parameter at the blade's load points (FarField::add_velocities_accurate;

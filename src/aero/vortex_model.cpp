@@ -80,6 +80,7 @@ VortexModel::VortexModel(AeroParams params, OperatingPoint op, std::unique_ptr<F
   state_.loads.assign(state_.blades.size(),
                       std::vector<ElementLoad>(static_cast<std::size_t>(params_.elements)));
   area_ = params_.path->swept_area();
+  max_radius_ = params_.path->max_radius();
   for (const AirfoilTable::Block& blk : params_.airfoil->blocks()) {
     for (double cl : blk.cl)
       cl_max_ = std::max(cl_max_, std::abs(cl));
@@ -92,6 +93,7 @@ VortexModel::VortexModel(const VortexModel& o)
       s_node_(o.s_node_),
       phase_(o.phase_),
       area_(o.area_),
+      max_radius_(o.max_radius_),
       cl_max_(o.cl_max_),
       deflection_(o.deflection_),
       stall_table_(o.stall_table_),
@@ -685,7 +687,7 @@ void VortexModel::step() {
     fresh.has_prev = true;
     b.rows.push_back(std::move(fresh));
   }
-  manage_far_wake(state_, params_);
+  manage_far_wake(state_, params_, max_radius_);
   ++state_.steps;
 }
 

@@ -184,6 +184,7 @@ class VortexModel {
   std::vector<double> s_node_;               ///< arc length of the NE + 1 nodes [m]
   std::vector<double> phase_;                ///< 2 pi (BN - 1) / NB per blade [rad]
   double area_ = 0.0;                        ///< A_F [m^2]
+  double max_radius_ = 0.0;                  ///< the path's largest radius [m]
   double cl_max_ = 0.0;                      ///< max |CL| of the table (the bounds' scale) [-]
   std::vector<BladeDeflection> deflection_;  ///< empty: rigid
   StallTable stall_table_;                   ///< the table's stall characteristics (dynamic stall)

@@ -11,9 +11,9 @@ bool far_row(const WakeRow& r, double x_far) {
 }
 }  // namespace
 
-std::size_t manage_far_wake(WakeState& s, const AeroParams& p) {
-  if (!(p.far_wake_diameters > 0.0) || !p.path) return 0;
-  const double x_far = p.far_wake_diameters * 2.0 * p.path->max_radius();
+std::size_t manage_far_wake(WakeState& s, const AeroParams& p, double max_radius) {
+  if (!(p.far_wake_diameters > 0.0)) return 0;
+  const double x_far = p.far_wake_diameters * 2.0 * max_radius;
   std::size_t taken = 0;
   for (BladeWake& b : s.blades) {
     std::size_t k = b.frozen;

@@ -21,15 +21,16 @@
 ///    sources do not (the tree code's cost grows like their logarithm).
 /// D <= 0 leaves the wake alone.
 ///
-/// Usage (VortexModel::step, after the convection):
-///   vawt::aero::manage_far_wake(state, params);
+/// Usage (VortexModel::step, after the convection; max_radius = params.path->max_radius(),
+/// computed once: the path is sampled 4000 times for it):
+///   vawt::aero::manage_far_wake(state, params, max_radius);
 #include "aero/params.hpp"
 #include "aero/wake.hpp"
 
 namespace vawt::aero {
 
-/// Drops or freezes the far rows of every blade (see the file comment); returns the rows dropped
-/// or newly frozen over all blades [-].
-std::size_t manage_far_wake(WakeState& s, const AeroParams& p);
+/// Drops or freezes the far rows of every blade (see the file comment), the rotor's diameter
+/// being 2 max_radius [m]; returns the rows dropped or newly frozen over all blades [-].
+std::size_t manage_far_wake(WakeState& s, const AeroParams& p, double max_radius);
 
 }  // namespace vawt::aero

@@ -188,8 +188,9 @@ void warn_fallbacks(const std::vector<std::pair<double, SolveStats>>& runs, std:
   }
   if (total == 0) return;
   log << "vawt-transient: warning: " << total
-      << " step(s) rejected the iterated near-wake circulation (outside the physical bounds on "
-         "|UR| and on the change of circulation) and took the lagged near wake instead ("
+      << " step(s) rejected the iterated near-wake circulation (unconverged, or outside the "
+         "physical bounds on |UR| and on the change of circulation) and took the lagged near "
+         "wake instead ("
       << where.str() << "); see circulation_solve in summary.json\n";
 }
 
