@@ -55,7 +55,10 @@ void validate(const AeroParams& params, const OperatingPoint& op) {
 VortexModel::VortexModel(AeroParams params, OperatingPoint op, std::unique_ptr<FarField> far)
     : params_(std::move(params)), op_(op), far_(far ? std::move(far) : make_far_field(params_)) {
   validate(params_, op_);
-  if (params_.wake_sum == WakeSum::kTree) near_far_ = make_far_field(params_);
+  // the near wake by a tree only when the far field is one (a far field given as a DirectSum
+  // keeps the model exact whatever params_.wake_sum says)
+  if (const auto* tree = dynamic_cast<const TreeSum*>(far_.get()))
+    near_far_ = std::make_unique<TreeSum>(tree->options());
   if (params_.core_radius <= 0.0) params_.core_radius = 0.05 * params_.chord;
   const double L = params_.path->length();
   for (int k = 0; k <= params_.elements; ++k) {

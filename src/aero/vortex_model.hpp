@@ -193,9 +193,9 @@ class VortexModel {
   // Workspace of a step (rebuilt every step, not state).
   std::unique_ptr<FarField> far_;
   FilamentSet far_filaments_, near_;
-  /// near_ summed at the wake's nodes by a tree when the far field is one (the near wake's
-  /// hundred-odd filaments against thousands of nodes: about 8 % of a reference run's pair
-  /// interactions if summed directly); null: near_ summed directly.
+  /// near_ summed at the wake's nodes by a tree (the far field's options) when the far field is
+  /// a TreeSum (the near wake's hundred-odd filaments against thousands of nodes: about 8 % of a
+  /// reference run's pair interactions if summed directly); null: near_ summed directly.
   std::unique_ptr<FarField> near_far_;
   /// The wake nodes convected and their induced velocities, kept from step to step so that
   /// their memory is reused (wake_u_: at least as many columns as nodes) [m], [m/s].

@@ -230,6 +230,13 @@ void ClassSolver::remember(double omega, const Eigen::MatrixXcd& d,
     if (n > 0.0)
       basis_d.col(j) *= (std::abs(xx) > 0.0 ? std::polar(1.0, -0.5 * std::arg(xx)) : 1.0) / n;
   }
+  if (!hist_omega.empty() && hist_omega.front() == omega) {
+    // the same speed again (a class solved twice): replace it, so that the extrapolation's
+    // nodes stay distinct (a repeated node would divide by zero in its Lagrange weights)
+    hist_d.front() = basis_d;
+    hist_lambda.front() = lambda;
+    return;
+  }
   hist_d.insert(hist_d.begin(), basis_d);
   hist_lambda.insert(hist_lambda.begin(), lambda);
   hist_omega.insert(hist_omega.begin(), omega);

@@ -5,8 +5,8 @@
 //                  [--substeps N]
 //                  [--tsr-sweep A:B:STEP|X,Y,Z] [--wind-speed-sweep A:B:STEP|X,Y,Z]
 //                  [--wind-speed-sweep-mph A:B:STEP|X,Y,Z] [--data-dir DIR] [--plot] [--quiet]
-//                  [--wake-sum direct|tree] [--wake-theta X] [--far-wake-diameters D]
-//                  [--far-wake drop|freeze]
+//                  [--wake-sum direct|tree] [--wake-theta X] [--wake-theta-loads X]
+//                  [--far-wake-diameters D] [--far-wake drop|freeze]
 #include <atomic>
 #include <cstdio>
 #include <iostream>
