@@ -271,8 +271,6 @@ void expansion(const T& Rx, const T& Ry, const T& Rz, const double* m, T& vx, T&
   }
 }
 
-/// A group's near segments gathered into one contiguous range (as FilamentSet's arrays), and its
-/// far cells (kFarFields arrays of cap values): each target then runs one long SIMD loop over each.
 /// The targets idx[0..nt) of one group: the m segments of `near` (ax, ay, az, dx, dy, dz, g, rcl)
 /// directly, then the nf cells of the far buffer f (field k at f + k cap) by their expansions,
 /// added to u. Compiled for AVX-512 and AVX2 besides the baseline (as the direct sum).
@@ -474,7 +472,8 @@ void TreeSum::build(const FilamentSet& filaments) {
       nodes_[k].children = count;
     }
   }
-  if (level_begin.back() != nodes_.size()) level_begin.push_back(nodes_.size());
+  std::vector<double>& plen = w.plen;  // the pieces' lengths, in tree order [m]
+  plen.resize(n_);
   for (std::size_t i = 0; i < n_; ++i) {
     const std::size_t j = items[i].j;
     ax_[i] = P[0][j];
@@ -485,6 +484,7 @@ void TreeSum::build(const FilamentSet& filaments) {
     dz_[i] = P[5][j];
     g_[i] = P[6][j];
     rcl_[i] = P[7][j];
+    plen[i] = std::sqrt(dx_[i] * dx_[i] + dy_[i] * dy_[i] + dz_[i] * dz_[i]);
   }
   // Centres, radii and moments, a level at a time from the leaves up: a leaf from its pieces in
   // tree order; a parent's box, rc_max, sum |alpha| and moments from its children's (the moments
@@ -520,22 +520,14 @@ void TreeSum::build(const FilamentSet& filaments) {
       nd.cx = 0.5 * (bx[0] + bx[3]);
       nd.cy = 0.5 * (bx[1] + bx[4]);
       nd.cz = 0.5 * (bx[2] + bx[5]);
-      double rho = 0.0;
-      for (std::size_t j = nd.begin; j < nd.end; ++j) {
-        const double d[3] = {dx_[j], dy_[j], dz_[j]};
-        const double y[3] = {ax_[j] + 0.5 * d[0] - nd.cx, ay_[j] + 0.5 * d[1] - nd.cy,
-                             az_[j] + 0.5 * d[2] - nd.cz};
-        const double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-        rho = std::max(rho, std::sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]) + 0.5 * l);
-      }
-      nd.radius = rho;
       if (nd.children == 0) {
-        double rc = 0.0, aa = 0.0;
+        double rho = 0.0, rc = 0.0, aa = 0.0;
         for (std::size_t j = nd.begin; j < nd.end; ++j) {
           const double d[3] = {dx_[j], dy_[j], dz_[j]};
           const double y[3] = {ax_[j] + 0.5 * d[0] - nd.cx, ay_[j] + 0.5 * d[1] - nd.cy,
                                az_[j] + 0.5 * d[2] - nd.cz};
-          const double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+          const double l = plen[j];
+          rho = std::max(rho, std::sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]) + 0.5 * l);
           rc = std::max(rc, std::sqrt(rcl_[j]) / l);
           aa += std::abs(g_[j]) * l;
           const double al[3] = {g_[j] * d[0], g_[j] * d[1], g_[j] * d[2]};
@@ -557,10 +549,18 @@ void TreeSum::build(const FilamentSet& filaments) {
               m[15 + 6 * q + s] += al[q] * yy[s];
           }
         }
+        nd.radius = rho;
         nd.rc_max = rc;
         nd.alpha_abs = aa;
         continue;
       }
+      double rho = 0.0;
+      for (std::size_t j = nd.begin; j < nd.end; ++j) {
+        const double y[3] = {ax_[j] + 0.5 * dx_[j] - nd.cx, ay_[j] + 0.5 * dy_[j] - nd.cy,
+                             az_[j] + 0.5 * dz_[j] - nd.cz};
+        rho = std::max(rho, std::sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]) + 0.5 * plen[j]);
+      }
+      nd.radius = rho;
       double rc = 0.0, aa = 0.0;
       static constexpr int kUpper[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
       for (std::size_t c = nd.child; c < nd.child + nd.children; ++c) {

@@ -172,7 +172,7 @@ class TreeSum final : public FarField {
   /// size afresh at every step costs its page faults (measured on the 17-m reference run at
   /// theta 0.8: 1.3 s of the builds' 2.1 s, BENCHMARKS.md).
   struct Scratch {
-    std::vector<double> len, sorted, piece[8];
+    std::vector<double> len, sorted, piece[8], plen;
     std::vector<std::size_t> first, level_begin, order, all;
     std::vector<Item> items, tmp;
     std::vector<Cube> cubes;
