@@ -125,12 +125,11 @@ struct AeroParams {
   /// Dynamic stall of the sections (aero/dynamic_stall.hpp); model kNone: the static table.
   DynamicStallParams dynamic_stall;
   int threads = 0;  ///< OpenMP threads (0: default) [-]
-  /// The older wake's velocity sum: the tree by default, at theta 0.8 at the wake's nodes and
-  /// 0.3 at the load points; on the 17-m reference run it is 6.2-6.8x faster than the direct
-  /// sum on 2 cores with CP per revolution within 0.36 % and the equator loads within 0.8 %
-  /// (BENCHMARKS.md).
+  /// The older wake's velocity sum: the tree by default (its strength criterion), at theta 0.85
+  /// at the wake's nodes and 0.3 at the load points; on the 17-m reference run CP per revolution
+  /// within 0.3 % of the direct sum and the equator loads within 0.6 % (BENCHMARKS.md).
   WakeSum wake_sum = WakeSum::kTree;
-  double wake_theta = 0.8;  ///< the tree's opening parameter theta at the wake's nodes [-]
+  double wake_theta = 0.85;  ///< the tree's opening parameter theta at the wake's nodes [-]
   /// The tree's opening parameter at the blade's load points (FarField::add_velocities_accurate;
   /// 0: the exact sum): about a hundred targets against the wake's thousands, and their
   /// velocities enter the loads directly, the wake nodes' only through the wake's shape [-].

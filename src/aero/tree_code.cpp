@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 
 #include "aero/biot_savart_kernel.hpp"
@@ -592,7 +593,38 @@ void TreeSum::build(const FilamentSet& filaments) {
       nd.alpha_abs = aa;
     }
   }
+  // the strength criterion's reference: the mean of |alpha| / rho^2 over the leaves
+  double s = 0.0;
+  std::size_t leaves = 0;
+  for (const Node& nd : nodes_) {
+    if (nd.children == 0 && nd.radius > 0.0) {
+      s += nd.alpha_abs / (nd.radius * nd.radius);
+      ++leaves;
+    }
+  }
+  strength_ref_ = leaves > 0 ? s / static_cast<double>(leaves) : 0.0;
   stats_.build_seconds += seconds_since(t0);
+}
+
+TreeSum::Opening TreeSum::opening(double theta) const {
+  if (opt_.opening == OpeningCriterion::kGeometric)
+    return {theta, std::numeric_limits<double>::infinity()};
+  const double p = opt_.order;
+  const double gap = 1.0 - theta;
+  const double eps = gap > 0.0 ? strength_ref_ * (p + 2.0) * std::pow(theta, p + 3.0) / (gap * gap)
+                               : std::numeric_limits<double>::infinity();
+  return {std::min(opt_.theta_max, 1.5 * theta), eps};
+}
+
+bool TreeSum::accepted(const Node& nd, double dist, const Opening& op) const {
+  if (!(nd.radius + opt_.core_factor * nd.rc_max < op.ratio * dist)) return false;
+  if (op.eps == std::numeric_limits<double>::infinity()) return true;
+  // the cell's bound E_c at the group's nearest distance (file comment)
+  const double q = nd.radius / dist, D = dist - nd.radius;
+  double qp = q;
+  for (int k = 0; k < opt_.order; ++k)
+    qp *= q;
+  return nd.alpha_abs * (opt_.order + 2.0) * qp < op.eps * D * D;
 }
 
 void TreeSum::make_lists(const double lo[3], const double hi[3],
@@ -603,12 +635,13 @@ void TreeSum::make_lists(const double lo[3], const double hi[3],
   stack.clear();
   for (std::size_t q = start.size(); q-- > 0;)
     stack.push_back(start[q]);
+  const Opening op = opening(theta);
   while (!stack.empty()) {
     const std::size_t k = stack.back();
     stack.pop_back();
     const Node& nd = nodes_[k];
     const double dist = box_distance(lo, hi, nd.cx, nd.cy, nd.cz);
-    if (nd.radius + opt_.core_factor * nd.rc_max < theta * dist) {
+    if (accepted(nd, dist, op)) {
       l.far.push_back(k);
     } else if (nd.children == 0) {
       l.near.push_back(k);

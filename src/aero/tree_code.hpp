@@ -29,14 +29,24 @@
 ///
 /// Opening criterion: a cell is summed by its expansion for a group of targets (nearby targets,
 /// grouped in Morton order, `group_size` at a time, with their bounding box) if
-///     rho + c rc_max < theta dist,   dist = distance from X to the group's box, c = core_factor =
-///     2,
-/// otherwise its children are visited; a leaf that is not accepted is summed directly with the
-/// regularized kernel of aero/biot_savart_kernel.hpp. theta = 0 accepts nothing: the direct sum in
-/// another order (equal to round-off). The core term keeps the cores' smoothing out of the
-/// expansions where cores are large for the wake's spacing: without it (c = 0) the error on a
-/// VDART3 wake at theta 0.6 is 2.3e-2 of the largest velocity against 8.6e-4 with it (the test
-/// RealWake), while on the 17-m reference wake it costs 15 % more pair interactions.
+///     rho + c rc_max < theta_g dist,   dist = distance from X to the group's box, c = core_factor
+///     = 2,
+/// and, with the strength criterion (`opening`, the default), if also its error bound at dist
+/// (E_c below) is under
+///     eps = s (p + 2) theta^(p+3) / (1 - theta)^2,   s = the mean of |alpha|_c / rho^2 over the
+///     leaves,
+/// i.e. the bound of a cell of the mean strength at the geometric limit rho = theta dist; then
+/// theta_g = min(theta_max, 1.5 theta). The geometric criterion (Barnes-Hut with the core term)
+/// takes theta_g = theta alone. Otherwise the cell's children are visited; a leaf that is not
+/// accepted is summed directly with the regularized kernel of aero/biot_savart_kernel.hpp.
+/// theta = 0 accepts nothing: the direct sum in another order (equal to round-off). The strength
+/// term lets weak cells (an old wake's, a blade root's) be summed from nearer and keeps strong
+/// ones (the tip vortices, the newest rows) farther: on a 17-m and a VDART3 wake at theta 0.85 it
+/// takes 8 % and 14 % less work than the geometric criterion for the same rms error and a smaller
+/// largest one (TreeCode.StrengthCriterionTakesLessWorkForTheSameError). The core term keeps the
+/// cores' smoothing out of the expansions where cores are large for the wake's spacing: without
+/// it (c = 0) the error on a VDART3 wake at theta 0.6 is 2.3e-2 of the largest velocity against
+/// 8.6e-4 with it (geometric criterion). Local expansions (below) use the geometric criterion.
 ///
 /// Evaluation: per group, the near leaves are opened once more for each near group of
 /// `near_group` targets (the next ones in Morton order, with their own box): the leaves a near
@@ -71,8 +81,10 @@
 /// truncation of an order-p multipole expansion of the gradient of 1/r (J. Comput. Phys. 111
 /// (1994) 136, eq. 8, with B_n <= |alpha| rho^n), the second bounds the Vatistas core dropped in
 /// the far field (|u_plain - u_reg| <= |u_plain| min(1, rc^2/h^2) and |u_plain| <= g L h / D^3
-/// for a segment at distance >= D give g L rc / D^3). With the criterion, rho / r < theta, so
-/// the bound falls like theta^(p+1). error_bound() sums it over the accepted cells for each target.
+/// for a segment at distance >= D give g L rc / D^3). With the geometric criterion, rho / r <
+/// theta, so the bound falls like theta^(p+1); with the strength criterion each accepted cell's
+/// first term is below eps at the group's nearest distance. error_bound() sums it over the
+/// accepted cells for each target.
 ///
 /// Threads: OpenMP over target groups (top target cells with local expansions; dynamic schedule);
 /// each target's sum is taken by one thread over its lists in tree order, so the result does not
@@ -102,6 +114,10 @@
 
 namespace vawt::aero {
 
+/// The opening criterion (file comment): geometric (Barnes-Hut with the core term) or weighted by
+/// the cell's strength.
+enum class OpeningCriterion { kGeometric, kStrength };
+
 struct TreeOptions {
   double theta = 0.5;           ///< opening parameter (0: exact) [-]
   int order = 2;                ///< expansion order p: 0 monopole, 1 + dipole, 2 + quadrupole [-]
@@ -111,6 +127,9 @@ struct TreeOptions {
   /// group's) [-].
   std::size_t near_group = 8;
   double core_factor = 2.0;  ///< c in the opening criterion rho + c rc_max < theta dist [-]
+  OpeningCriterion opening = OpeningCriterion::kStrength;  ///< the file comment's criterion
+  /// The strength criterion's largest geometric ratio: theta_g = min(theta_max, 1.5 theta) [-].
+  double theta_max = 0.95;
   /// Segments longer than split x the median length are cut into equal pieces (0: none) [-].
   double split = 2.0;
   /// Targets in a top target cell of the local expansions (0: none; the evaluation section of
@@ -189,6 +208,14 @@ class TreeSum final : public FarField {
     std::size_t cap = 0;
   };
 
+  /// The opening criterion at one theta: the geometric ratio and the strength bound eps [m/s]
+  /// (infinite for the geometric criterion).
+  struct Opening {
+    double ratio, eps;
+  };
+  Opening opening(double theta) const;
+  /// Whether cell nd is summed by its expansion for a group at distance dist [m] from its centre.
+  bool accepted(const Node& nd, double dist, const Opening& op) const;
   /// The lists of a group with the box [box_lo, box_hi], its traversal started from the cells
   /// `start` (in order).
   void make_lists(const double box_lo[3], const double box_hi[3],
@@ -213,6 +240,7 @@ class TreeSum final : public FarField {
   mutable Scratch scratch_;
   mutable std::vector<ThreadScratch> thread_scratch_;  ///< one per OpenMP thread
   mutable FarFieldStats stats_;
+  double strength_ref_ = 0.0;  ///< the mean of |alpha| / rho^2 over the leaves [m/s]
 };
 
 /// The far field AeroParams asks for: DirectSum or TreeSum at params.wake_theta.

@@ -5,6 +5,6 @@ set grid
 set xlabel 'wind speed [mph]'
 set ylabel 'vibratory stress [psi]'
 plot '-' w lp pt 7 lw 2 title 'vawt aeroelastic'
-17.8955 702.95
-26.8432 1662.6
+17.8955 702.917
+26.8432 1662.56
 e
