@@ -141,8 +141,8 @@ TEST(TreeCode, ErrorFallsWithThetaAndStaysBelowTheBound) {
   std::printf("random cloud, 20 000 segments x 2000 targets: max |du| / max |u|\n");
   std::printf("theta   order 0    order 1    order 2    (work / direct, order 1)\n");
   double prev[3] = {1e300, 1e300, 1e300};
-  for (double theta : {0.8, 0.6, 0.5, 0.4, 0.3, 0.2}) {
-    std::printf("%.1f  ", theta);
+  for (double theta : {0.85, 0.8, 0.6, 0.5, 0.4, 0.3, 0.2}) {
+    std::printf("%.2f ", theta);
     double work = 0.0;
     for (int order : {0, 1, 2}) {
       aero::TreeSum tree({theta, order, 24, 32});
@@ -165,8 +165,7 @@ TEST(TreeCode, ErrorFallsWithThetaAndStaysBelowTheBound) {
     std::printf("   %.3f\n", work / (20000.0 * 2000.0));
   }
   // TreeOptions' default theta and order (0.5, 2): below 1e-3 of the largest velocity on this
-  // cloud; the model's default at the wake nodes (AeroParams::wake_theta 0.8): below 1e-2 (the
-  // table above, at leaf 24: 5.7e-4 and 5.1e-3)
+  // cloud; the model's default at the wake nodes (AeroParams::wake_theta 0.85): below 1e-2
   aero::TreeSum tree;
   tree.build(c.f);
   EXPECT_LT(max_rel(sum(tree, c.x, c.y, c.z, 2), ref), 1e-3);
