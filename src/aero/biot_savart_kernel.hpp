@@ -10,8 +10,8 @@
 namespace vawt::aero::detail {
 
 // Guards for a target on a filament end (|r1| = 0) and an unregularized target on the axis.
-inline constexpr double kTiny2 = 1e-300;
-inline constexpr double kTinyDen = 1e-300;
+inline constexpr double kTiny2 = 1e-200;
+inline constexpr double kTinyDen = 1e-100;
 
 /// Adds to (ux, uy, uz) the velocity induced at (px, py, pz) by the m filaments of the arrays
 /// (start a, r0 = d, g = Gamma / (4 pi), rcl = rc^2 |r0|^2), summed in order (SIMD partial sums).
@@ -36,9 +36,10 @@ inline __attribute__((always_inline)) void sum_at(
     const double c2 = cx * cx + cy * cy + cz * cz;
     const double n1 = std::sqrt(r1x * r1x + r1y * r1y + r1z * r1z + kTiny2);
     const double n2 = std::sqrt(r2x * r2x + r2y * r2y + r2z * r2z + kTiny2);
-    const double dot = (dx[j] * r1x + dy[j] * r1y + dz[j] * r1z) / n1 -
-                       (dx[j] * r2x + dy[j] * r2y + dz[j] * r2z) / n2;
-    const double f = g[j] * dot / (std::sqrt(c2 * c2 + rcl[j] * rcl[j]) + kTinyDen);
+    // d.r1 / n1 - d.r2 / n2 over one denominator: one division instead of three
+    const double num = (dx[j] * r1x + dy[j] * r1y + dz[j] * r1z) * n2 -
+                       (dx[j] * r2x + dy[j] * r2y + dz[j] * r2z) * n1;
+    const double f = g[j] * num / (n1 * n2 * (std::sqrt(c2 * c2 + rcl[j] * rcl[j]) + kTinyDen));
     sx += f * cx;
     sy += f * cy;
     sz += f * cz;
