@@ -9,7 +9,9 @@
 
 namespace vawt::aero::detail {
 
-// Guards for a target on a filament end (|r1| = 0) and an unregularized target on the axis.
+// Guards for a target on a filament end (|r1| = 0) and an unregularized target on the axis:
+// n1, n2 >= 1e-100 and the core's denominator >= 1e-100, so the one denominator n1 n2 den >=
+// 1e-300 stays a normal double (no underflow to 0, no inf times 0).
 inline constexpr double kTiny2 = 1e-200;
 inline constexpr double kTinyDen = 1e-100;
 

@@ -340,6 +340,7 @@ TreeSum::TreeSum(TreeOptions opt) : opt_(opt) {
   opt_.group_size = std::max<std::size_t>(opt_.group_size, 1);
   opt_.order = std::clamp(opt_.order, 0, 2);
   opt_.theta = std::max(opt_.theta, 0.0);
+  opt_.theta_max = std::clamp(opt_.theta_max, 0.0, 0.99);
 }
 
 void TreeSum::build(const FilamentSet& filaments) {
@@ -606,8 +607,8 @@ void TreeSum::build(const FilamentSet& filaments) {
   stats_.build_seconds += seconds_since(t0);
 }
 
-TreeSum::Opening TreeSum::opening(double theta) const {
-  if (opt_.opening == OpeningCriterion::kGeometric)
+TreeSum::Opening TreeSum::opening(double theta, OpeningCriterion criterion) const {
+  if (criterion == OpeningCriterion::kGeometric)
     return {theta, std::numeric_limits<double>::infinity()};
   const double p = opt_.order;
   const double gap = 1.0 - theta;
@@ -619,7 +620,7 @@ TreeSum::Opening TreeSum::opening(double theta) const {
 bool TreeSum::accepted(const Node& nd, double dist, const Opening& op) const {
   if (!(nd.radius + opt_.core_factor * nd.rc_max < op.ratio * dist)) return false;
   if (op.eps == std::numeric_limits<double>::infinity()) return true;
-  // the cell's bound E_c at the group's nearest distance (file comment)
+  // the truncation term of the cell's bound E_c at the group's nearest distance (file comment)
   const double q = nd.radius / dist, D = dist - nd.radius;
   double qp = q;
   for (int k = 0; k < opt_.order; ++k)
@@ -628,14 +629,13 @@ bool TreeSum::accepted(const Node& nd, double dist, const Opening& op) const {
 }
 
 void TreeSum::make_lists(const double lo[3], const double hi[3],
-                         const std::vector<std::size_t>& start, double theta, Lists& l) const {
+                         const std::vector<std::size_t>& start, const Opening& op, Lists& l) const {
   l.far.clear();
   l.near.clear();
   std::vector<std::size_t>& stack = l.stack;
   stack.clear();
   for (std::size_t q = start.size(); q-- > 0;)
     stack.push_back(start[q]);
-  const Opening op = opening(theta);
   while (!stack.empty()) {
     const std::size_t k = stack.back();
     stack.pop_back();
@@ -673,8 +673,9 @@ void TreeSum::make_local_lists(const double Y[3], double r_t, const double lo[3]
     if (rr + r_t < theta * dc) {
       l.far.push_back(k);  // into the local expansion
     } else if (nd.children == 0 || rr < theta * dist || rr <= r_t) {
-      // a leaf, accepted by every group, or smaller than the target cell: the groups take it
-      // from here (a larger cell is split here, so that its children may enter the expansion)
+      // a leaf, geometrically accepted by every group, or smaller than the target cell: the
+      // groups take it from here, by their own criterion (a larger cell is split here, so that
+      // its children may enter the expansion)
       l.near.push_back(k);
     } else {
       for (std::size_t q = nd.children; q-- > 0;)
@@ -685,13 +686,17 @@ void TreeSum::make_local_lists(const double Y[3], double r_t, const double lo[3]
 
 double TreeSum::add_velocities(const double* x, const double* y, const double* z, std::size_t n,
                                Eigen::Matrix3Xd& u, int threads) const {
-  return sum(x, y, z, n, u, threads, opt_.theta);
+  return sum(x, y, z, n, u, threads, opt_.theta, opt_.criterion);
 }
 
 double TreeSum::add_velocities_accurate(const double* x, const double* y, const double* z,
                                         std::size_t n, Eigen::Matrix3Xd& u, int threads) const {
-  return opt_.theta_accurate > 0.0 ? sum(x, y, z, n, u, threads, opt_.theta_accurate)
-                                   : exact_sum(x, y, z, n, u, threads);
+  // the geometric criterion: at small theta the strength criterion saves little work for a
+  // larger error (TreeCode.StrengthCriterionTakesLessWorkForTheSameError), and these velocities
+  // enter the loads directly
+  return opt_.theta_accurate > 0.0
+             ? sum(x, y, z, n, u, threads, opt_.theta_accurate, OpeningCriterion::kGeometric)
+             : exact_sum(x, y, z, n, u, threads);
 }
 
 double TreeSum::exact_sum(const double* x, const double* y, const double* z, std::size_t n,
@@ -724,11 +729,13 @@ double TreeSum::exact_sum(const double* x, const double* y, const double* z, std
 }
 
 double TreeSum::sum(const double* x, const double* y, const double* z, std::size_t n,
-                    Eigen::Matrix3Xd& u, int threads, double theta) const {
+                    Eigen::Matrix3Xd& u, int threads, double theta,
+                    OpeningCriterion criterion) const {
   if (n == 0 || n_ == 0) return 0.0;
   const auto t0 = clock_type::now();
   std::vector<std::size_t>& order = scratch_.order;
   morton_order(x, y, z, n, scratch_.key, order);
+  const Opening op = opening(theta, criterion);
   const std::size_t G = opt_.group_size;
   // Target cells: runs of consecutive targets in Morton order, a group (G targets) at the finest
   // level, kFanout groups (then kFanout cells) at each level above, up to local_size targets (the
@@ -792,7 +799,7 @@ double TreeSum::sum(const double* x, const double* y, const double* z, std::size
                      const Jet* L, const double* Y) {
       double lo[3], hi[3];
       box_of(i0, i1, lo, hi);
-      make_lists(lo, hi, start, theta, l);
+      make_lists(lo, hi, start, op, l);
       const std::size_t nf = l.far.size();
       const std::size_t cap = nf + l.near.size();
       if (buf.cap < cap) {
@@ -805,7 +812,7 @@ double TreeSum::sum(const double* x, const double* y, const double* z, std::size
         const Lists* sub = &l;
         if (Gn < G) {
           box_of(j0, j1, lo, hi);
-          make_lists(lo, hi, l.near, theta, l2);
+          make_lists(lo, hi, l.near, op, l2);
           fill_far(l2.far, nf);
           sub = &l2;
         }
@@ -915,6 +922,7 @@ std::vector<double> TreeSum::error_bound(const double* x, const double* y, const
   // the groups, near groups and lists of add_velocities (without local expansions)
   std::vector<std::size_t>& order = scratch_.order;
   morton_order(x, y, z, n, scratch_.key, order);
+  const Opening op = opening(opt_.theta, opt_.criterion);
   const std::size_t G = opt_.group_size;
   const std::size_t Gn = opt_.near_group > 0 ? std::min(opt_.near_group, G) : G;
   auto box_of = [&](std::size_t i0, std::size_t i1, double lo[3], double hi[3]) {
@@ -936,13 +944,13 @@ std::vector<double> TreeSum::error_bound(const double* x, const double* y, const
     const std::size_t i1 = std::min(n, i0 + G);
     double lo[3], hi[3];
     box_of(i0, i1, lo, hi);
-    make_lists(lo, hi, root, opt_.theta, l);
+    make_lists(lo, hi, root, op, l);
     for (std::size_t j0 = i0; j0 < i1; j0 += Gn) {
       const std::size_t j1 = std::min(i1, j0 + Gn);
       l2.far.clear();
       if (Gn < G) {
         box_of(j0, j1, lo, hi);
-        make_lists(lo, hi, l.near, opt_.theta, l2);
+        make_lists(lo, hi, l.near, op, l2);
       }
       for (std::size_t t = j0; t < j1; ++t) {
         add(order[t], l.far);

@@ -31,22 +31,29 @@
 /// grouped in Morton order, `group_size` at a time, with their bounding box) if
 ///     rho + c rc_max < theta_g dist,   dist = distance from X to the group's box, c = core_factor
 ///     = 2,
-/// and, with the strength criterion (`opening`, the default), if also its error bound at dist
-/// (E_c below) is under
+/// and, with the strength criterion (`criterion`, the default), if also the truncation term of its
+/// error bound at dist (E_c below, its first term) is under
 ///     eps = s (p + 2) theta^(p+3) / (1 - theta)^2,   s = the mean of |alpha|_c / rho^2 over the
 ///     leaves,
 /// i.e. the bound of a cell of the mean strength at the geometric limit rho = theta dist; then
-/// theta_g = min(theta_max, 1.5 theta). The geometric criterion (Barnes-Hut with the core term)
-/// takes theta_g = theta alone. Otherwise the cell's children are visited; a leaf that is not
-/// accepted is summed directly with the regularized kernel of aero/biot_savart_kernel.hpp.
-/// theta = 0 accepts nothing: the direct sum in another order (equal to round-off). The strength
-/// term lets weak cells (an old wake's, a blade root's) be summed from nearer and keeps strong
-/// ones (the tip vortices, the newest rows) farther: on a 17-m and a VDART3 wake at theta 0.85 it
-/// takes 8 % and 14 % less work than the geometric criterion for the same rms error and a smaller
-/// largest one (TreeCode.StrengthCriterionTakesLessWorkForTheSameError). The core term keeps the
-/// cores' smoothing out of the expansions where cores are large for the wake's spacing: without
-/// it (c = 0) the error on a VDART3 wake at theta 0.6 is 2.3e-2 of the largest velocity against
-/// 8.6e-4 with it (geometric criterion). Local expansions (below) use the geometric criterion.
+/// theta_g = min(theta_max, 1.5 theta): a weak cell may be taken from nearer than theta allows,
+/// by at most 1.5 times the geometric ratio (at the default 0.85 the cap 0.95 binds; below it
+/// the factor keeps a small theta a small geometric ratio). The geometric criterion (Barnes-Hut
+/// with the core term) takes theta_g = theta alone. The mean (over the leaves, of |alpha| /
+/// rho^2) was measured against the median and sum |alpha| / sum rho^2 on the 17-m reference wake:
+/// at theta 0.8, rms errors 6.2e-3, 5.8e-3, 6.5e-3 for 0.112, 0.117, 0.115 s of sums. Otherwise the
+/// cell's children are visited; a leaf that is not accepted is summed directly with the regularized
+/// kernel of aero/biot_savart_kernel.hpp. theta = 0 accepts nothing: the direct sum in another
+/// order (equal to round-off). The strength term lets weak cells (an old wake's, a blade root's) be
+/// summed from nearer and keeps strong ones (the tip vortices, the newest rows) farther: on a 17-m
+/// and a VDART3 wake at theta 0.85 it takes 8 % and 14 % less work than the geometric criterion for
+/// the same rms error and a smaller largest one
+/// (TreeCode.StrengthCriterionTakesLessWorkForTheSameError). The core term keeps the cores'
+/// smoothing out of the expansions where cores are large for the wake's spacing: without it (c = 0)
+/// the error on a VDART3 wake at theta 0.6 is 2.3e-2 of the largest velocity against 8.6e-4 with it
+/// (geometric criterion). Local expansions (below, off by default) take cells into a target cell's
+/// expansion by the geometric criterion; the cells they pass on to the groups are tested by each
+/// group's criterion.
 ///
 /// Evaluation: per group, the near leaves are opened once more for each near group of
 /// `near_group` targets (the next ones in Morton order, with their own box): the leaves a near
@@ -126,9 +133,10 @@ struct TreeOptions {
   /// Targets per near-field group (a group's near leaves opened once more for each; 0: the
   /// group's) [-].
   std::size_t near_group = 8;
-  double core_factor = 2.0;  ///< c in the opening criterion rho + c rc_max < theta dist [-]
-  OpeningCriterion opening = OpeningCriterion::kStrength;  ///< the file comment's criterion
-  /// The strength criterion's largest geometric ratio: theta_g = min(theta_max, 1.5 theta) [-].
+  double core_factor = 2.0;  ///< c in the opening criterion rho + c rc_max < theta_g dist [-]
+  OpeningCriterion criterion = OpeningCriterion::kStrength;  ///< the file comment's criterion
+  /// The strength criterion's largest geometric ratio: theta_g = min(theta_max, 1.5 theta),
+  /// clamped to [0, 0.99] (below 1: a cell never holds its targets) [-].
   double theta_max = 0.95;
   /// Segments longer than split x the median length are cut into equal pieces (0: none) [-].
   double split = 2.0;
@@ -211,22 +219,23 @@ class TreeSum final : public FarField {
   /// The opening criterion at one theta: the geometric ratio and the strength bound eps [m/s]
   /// (infinite for the geometric criterion).
   struct Opening {
-    double ratio, eps;
+    double ratio;  ///< theta_g: rho + c rc_max < ratio dist [-]
+    double eps;    ///< the bound's truncation term must be below it [m/s]
   };
-  Opening opening(double theta) const;
+  Opening opening(double theta, OpeningCriterion criterion) const;
   /// Whether cell nd is summed by its expansion for a group at distance dist [m] from its centre.
   bool accepted(const Node& nd, double dist, const Opening& op) const;
   /// The lists of a group with the box [box_lo, box_hi], its traversal started from the cells
   /// `start` (in order).
   void make_lists(const double box_lo[3], const double box_hi[3],
-                  const std::vector<std::size_t>& start, double theta, Lists& l) const;
+                  const std::vector<std::size_t>& start, const Opening& op, Lists& l) const;
   /// The lists of a local-expansion cell (centre Y, radius r_t, box [lo, hi]): l.far the cells
   /// taken into its local expansion, l.near the cells where its groups start their traversal.
   void make_local_lists(const double Y[3], double r_t, const double lo[3], const double hi[3],
                         const std::vector<std::size_t>& start, double theta, Lists& l) const;
-  /// add_velocities at opening parameter theta.
+  /// add_velocities at opening parameter theta by the given criterion.
   double sum(const double* x, const double* y, const double* z, std::size_t n, Eigen::Matrix3Xd& u,
-             int threads, double theta) const;
+             int threads, double theta, OpeningCriterion criterion) const;
   /// The direct sum over the pieces.
   double exact_sum(const double* x, const double* y, const double* z, std::size_t n,
                    Eigen::Matrix3Xd& u, int threads) const;

@@ -108,6 +108,33 @@ TEST(BiotSavart, RegularizedKernelIsFiniteOnTheFilamentAndPlainFarAway) {
                   1e-8, "(rc/h)^4/2");
 }
 
+// The kernel's guards (aero/biot_savart_kernel.hpp: kTiny2, kTinyDen) without a core: on the
+// filament, at an end, on its line beyond the end and on a zero-length filament the velocity is
+// zero (the cross product vanishes), never NaN, for a circulation up to 1e200; one core radius
+// off the line it is the plain kernel's (Vatistas factor h^2 / sqrt(h^4 + rc^4) = 1 / sqrt(2)).
+TEST(BiotSavart, UnregularizedSingularPointsGiveZeroNotNaN) {
+  const Vector3d a(0, 0, -1), b(0, 0, 1);
+  for (double gamma : {1.0, 1e100, 1e200}) {
+    aero::FilamentSet f, point;
+    f.add(a, b, gamma, 0.0);
+    point.add(Vector3d(1, 2, 3), Vector3d(1, 2, 3), gamma, 0.0);  // zero length
+    for (const Vector3d& p : {a, b, Vector3d(0, 0, 0.3), Vector3d(0, 0, 2.5)}) {
+      const Vector3d u = f.velocity_at(p);
+      EXPECT_TRUE(u.allFinite()) << gamma << " at " << p.transpose();
+      EXPECT_EQ(u.cwiseAbs().maxCoeff(), 0.0) << gamma << " at " << p.transpose();
+    }
+    for (const Vector3d& p : {Vector3d(1, 2, 3), Vector3d(0, 0, 0)}) {
+      EXPECT_EQ(point.velocity_at(p).cwiseAbs().maxCoeff(), 0.0) << gamma << " zero length";
+    }
+  }
+  aero::FilamentSet f;
+  f.add(a, b, 1.0, 0.05);
+  const Vector3d p(0.05, 0, 0.1);
+  EXPECT_REL_NEAR(f.velocity_at(p).norm(),
+                  aero::segment_velocity(a, b, 1.0, 0.0, p).norm() / std::sqrt(2.0), 1e-12,
+                  "one core radius off the line");
+}
+
 TEST(BiotSavart, BatchedEqualsDirectAndDoesNotDependOnThreads) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-2.0, 2.0);

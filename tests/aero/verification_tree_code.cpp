@@ -55,13 +55,8 @@ double max_rel(const Eigen::Matrix3Xd& u, const Eigen::Matrix3Xd& ref) {
   return (u - ref).colwise().norm().maxCoeff() / ref.colwise().norm().maxCoeff();
 }
 
-/// A VDART3 wake after `steps` steps (direct sum), as the far field's filaments and its nodes.
-Cloud vdart3_wake(int steps) {
-  aero::AeroParams p = test::vdart3(false);
-  p.wake_sum = aero::WakeSum::kDirect;
-  aero::VortexModel m(p, test::vdart3_op(36));
-  for (int n = 0; n < steps; ++n)
-    m.step();
+/// A model's wake: the far field's filaments (a direct sum) and the wake's nodes.
+Cloud cloud_of(const aero::VortexModel& m) {
   Cloud c;
   c.f = dynamic_cast<const aero::DirectSum&>(m.far_field()).filaments();
   for (const auto& b : m.state().blades) {
@@ -74,6 +69,16 @@ Cloud vdart3_wake(int steps) {
     }
   }
   return c;
+}
+
+/// A VDART3 wake after `steps` steps (direct sum), as the far field's filaments and its nodes.
+Cloud vdart3_wake(int steps) {
+  aero::AeroParams p = test::vdart3(false);
+  p.wake_sum = aero::WakeSum::kDirect;
+  aero::VortexModel m(p, test::vdart3_op(36));
+  for (int n = 0; n < steps; ++n)
+    m.step();
+  return cloud_of(m);
 }
 
 }  // namespace
@@ -290,26 +295,18 @@ Cloud sandia17m_wake(int steps) {
   aero::VortexModel m(p, {omega, u, core::two_pi / (omega * 40)});
   for (int n = 0; n < steps; ++n)
     m.step();
-  Cloud c;
-  c.f = dynamic_cast<const aero::DirectSum&>(m.far_field()).filaments();
-  for (const auto& b : m.state().blades) {
-    for (const auto& r : b.rows) {
-      for (const Vector3d& q : r.x_in) {
-        c.x.push_back(q.x());
-        c.y.push_back(q.y());
-        c.z.push_back(q.z());
-      }
-    }
-  }
-  return c;
+  return cloud_of(m);
 }
 }  // namespace
 
-// The strength criterion (TreeOptions::opening, tree_code.hpp) against the geometric one at the
-// model's default theta on two real wakes: less work (pair and expansion evaluations), a largest
-// error no larger and an rms error within 5 % (measured: work 0.86 and 0.92 of the geometric
+// The strength criterion (TreeOptions::criterion, tree_code.hpp) against the geometric one on two
+// real wakes. At the model's default theta (0.85): less work (pair and expansion evaluations), a
+// largest error no larger, an rms error within 5 % (measured: work 0.86 and 0.92 of the geometric
 // criterion's, largest error 0.58 and 0.89 of it, rms 1.007 and 0.98 of it; the geometric
-// criterion needs theta 0.8 for that rms at 1.26 and 1.19 times the work).
+// criterion reaches the strength criterion's rms at theta 0.8, with 1.26 and 1.19 times its
+// work), and the stated bounds (README): 1e-2 of the largest velocity on VDART3's wake, 2e-2 on
+// the 17-m's. At the load points' theta (0.3) and TreeOptions' default (0.5) the figures are
+// printed for BENCHMARKS.md.
 TEST(TreeCode, StrengthCriterionTakesLessWorkForTheSameError) {
   for (int which = 0; which < 2; ++which) {
     const Cloud c = which == 0 ? vdart3_wake(216) : sandia17m_wake(200);
@@ -318,25 +315,31 @@ TEST(TreeCode, StrengthCriterionTakesLessWorkForTheSameError) {
     direct.build(c.f);
     const Eigen::Matrix3Xd ref = sum(direct, c.x, c.y, c.z, 2);
     const double n2 = static_cast<double>(c.f.size()) * static_cast<double>(c.x.size());
-    double work[2], emax[2], erms[2];
-    for (int crit = 0; crit < 2; ++crit) {
-      aero::TreeOptions o;
-      o.theta = aero::AeroParams{}.wake_theta;
-      o.opening =
-          crit == 0 ? aero::OpeningCriterion::kGeometric : aero::OpeningCriterion::kStrength;
-      aero::TreeSum tree(o);
-      tree.build(c.f);
-      const Eigen::Matrix3Xd u = sum(tree, c.x, c.y, c.z, 2);
-      work[crit] = (tree.stats().pairs + tree.stats().expansions) / n2;
-      emax[crit] = max_rel(u, ref);
-      erms[crit] = (u - ref).norm() / ref.norm();
-      std::printf(
-          "%s wake, %s criterion, theta %.2f: max error %.2e, rms %.2e, work / direct %.3f\n", name,
-          crit == 0 ? "geometric" : "strength", o.theta, emax[crit], erms[crit], work[crit]);
+    for (double theta : {aero::AeroParams{}.wake_theta, 0.5, 0.3}) {
+      double work[2], emax[2], erms[2];
+      for (int crit = 0; crit < 2; ++crit) {
+        aero::TreeOptions o;
+        o.theta = theta;
+        o.criterion =
+            crit == 0 ? aero::OpeningCriterion::kGeometric : aero::OpeningCriterion::kStrength;
+        aero::TreeSum tree(o);
+        tree.build(c.f);
+        const Eigen::Matrix3Xd u = sum(tree, c.x, c.y, c.z, 2);
+        work[crit] = (tree.stats().pairs + tree.stats().expansions) / n2;
+        emax[crit] = max_rel(u, ref);
+        erms[crit] = (u - ref).norm() / ref.norm();
+        std::printf(
+            "%s wake, %s criterion, theta %.2f: max error %.2e, rms %.2e, work / direct "
+            "%.3f\n",
+            name, crit == 0 ? "geometric" : "strength", theta, emax[crit], erms[crit], work[crit]);
+      }
+      if (theta == aero::AeroParams{}.wake_theta) {
+        EXPECT_LT(work[1], 0.95 * work[0]) << name;
+        EXPECT_LE(emax[1], emax[0]) << name;
+        EXPECT_LT(erms[1], 1.05 * erms[0]) << name;
+        EXPECT_LT(emax[1], which == 0 ? 1e-2 : 2e-2) << name;
+      }
     }
-    EXPECT_LT(work[1], 0.95 * work[0]) << name;
-    EXPECT_LE(emax[1], emax[0]) << name;
-    EXPECT_LT(erms[1], 1.05 * erms[0]) << name;
   }
 }
 
@@ -472,10 +475,12 @@ void compare_tree_direct(const aero::AeroParams& p, const aero::OperatingPoint& 
     // the acceptance: CP of every revolution within 0.5 % of the direct sum's (where a
     // step switched, over the others: the switch alone moves a revolution's CP by up to 0.4 %)
     EXPECT_LT(switched == 0 ? rel : rel_same, 5e-3) << name << " revolution " << k + 1;
+    // and the whole revolution's within 0.5 % plus what the switched steps can move it by
+    EXPECT_LT(rel, 5e-3 + 4e-3 * switched) << name << " revolution " << k + 1;
     EXPECT_LE(switched, 2) << name << " revolution " << k + 1;  // as the loads' below
   }
   // loads at the steps of the last revolution where neither run fell back (a fallback in one run
-  // only is the switch described above, not the sum's error; the CP above includes them)
+  // only is the switch described above, not the sum's error)
   double et = 0.0, en = 0.0;
   const int first = spr * (revs - 1) + 1;
   int left_out = 0;
@@ -502,8 +507,10 @@ void compare_tree_direct(const aero::AeroParams& p, const aero::OperatingPoint& 
 // whatever the cause (VDART3 at 36 steps per revolution, 5 elements, variable Re: a run with the
 // tree at theta 0.25, 1e-5 from the direct sum's power before it, fell back at step 61 where the
 // direct sum did not, and CP per revolution differed by 1 % from then on). The cases below are
-// ones with few fallbacks; the steps where either run fell back are printed, and left out of the
-// load comparison (not out of CP).
+// ones with few fallbacks; the steps where either run fell back are printed and left out of the
+// load comparison; a revolution's CP is compared over the steps where both runs took the same
+// branch (the whole revolution's within 0.5 % plus 0.4 % per switched step: 15 % of one step's
+// torque in 40).
 TEST(TreeCode, Vdart3CpAndLoadsMatchTheDirectSum) {
   // VDART3 as configs/vdart3.yaml (thesis §3.3: fixed Re 3e5, 5 elements, 40 steps per
   // revolution, 5 revolutions)

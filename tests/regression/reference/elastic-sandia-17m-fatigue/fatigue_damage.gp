@@ -11,5 +11,5 @@ plot '-' w lp pt 7 lw 2 title 'root_te', '-' w lp pt 7 lw 2 title 's0.5_te'
 12 9.40844e-08
 e
 8 1.03343e-20
-12 1.21034e-17
+12 1.21033e-17
 e
