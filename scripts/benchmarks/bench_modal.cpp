@@ -7,8 +7,9 @@
 //  2. the dense reference (condensed K, Eigen::EigenSolver on the 2n state matrix) against the
 //     sparse engine at one speed, on growing meshes until a dense solve takes about a minute.
 // Prints the figures that go into BENCHMARKS.md.
-//   bench_modal [DENSE_BUDGET_S] [sweep]   (sweep: only the 1-thread sweeps, cold then
-//   continuation)
+//   bench_modal [DENSE_BUDGET_S] [sweep | profile | products]   (sweep: only the 1-thread
+//   sweeps, cold then continuation; profile: 10 continuation sweeps on 1 thread, nothing else,
+//   for perf; products: the continuation's sparse block products, two layouts)
 #include <sys/resource.h>
 #include <algorithm>
 
@@ -20,9 +21,11 @@
 #include <vector>
 
 #include "beam/beam_model.hpp"
+#include "beam/mixed_system.hpp"
 #include "core/units.hpp"
 #include "io/config.hpp"
 #include "modal/campbell.hpp"
+#include "modal/detail/block_product.hpp"
 #include "modal/eigen_solver.hpp"
 
 using clock_type = std::chrono::steady_clock;
@@ -56,6 +59,33 @@ int main(int argc, char** argv) {
               cs.extra_modes);
   // argv[2] == "sweep": the sweep only, 1 thread (cold, then continuation, back to back)
   const bool sweep_only = argc > 2 && std::string(argv[2]) == "sweep";
+  // argv[2] == "products": the sparse-times-block products of the continuation (modal/detail/
+  // block_product.hpp) on the symmetric mirror class, 18 columns, column-major block against the
+  // row-major copy, 1000 repetitions each
+  if (argc > 2 && std::string(argv[2]) == "products") {
+    const beam::MixedSystem sys = beam::mirror_system(model, +1);
+    const Eigen::MatrixXd U = Eigen::MatrixXd::Random(sys.M.rows(), 18);
+    Eigen::MatrixXd Y(sys.M.rows(), 18);
+    std::printf("mirror class: %ld D unknowns, M with %ld non-zeros, 18 columns\n",
+                static_cast<long>(sys.M.rows()), static_cast<long>(sys.M.nonZeros()));
+    auto t0 = clock_type::now();
+    for (int r = 0; r < 1000; ++r)
+      Y.noalias() = sys.M * U;
+    std::printf("  M U, column-major block: %.1f us\n", seconds(t0) * 1e3);
+    t0 = clock_type::now();
+    for (int r = 0; r < 1000; ++r)
+      Y = modal::detail::block_product(sys.M, U);
+    std::printf("  M U, block_product (row-major copies included): %.1f us\n", seconds(t0) * 1e3);
+    std::printf("  largest difference: %.1e\n", (Y - sys.M * U).cwiseAbs().maxCoeff());
+    return 0;
+  }
+  if (argc > 2 && std::string(argv[2]) == "profile") {
+    cs.threads = 1;
+    cs.continuation = true;
+    for (int rep = 0; rep < 10; ++rep)
+      modal::campbell_sweep(model, cs);
+    return 0;
+  }
   const int reps = 5;
   modal::CampbellResult reference;
   // One configuration (threads, continuation): `reps` sweeps; wall times and process CPU times

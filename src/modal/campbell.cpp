@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "core/units.hpp"
+#include "modal/detail/block_product.hpp"
 #include "modal/detail/hungarian.hpp"
 
 namespace vawt::modal {
@@ -36,12 +37,44 @@ double mac(const beam::BeamModel& model, const Eigen::VectorXcd& a, const Eigen:
   return mac_with(a.segment(6, nD), mass_times(model, a), b.segment(6, nD), mass_times(model, b));
 }
 
-ModeLabel label_mode(const beam::BeamModel& model, const Eigen::VectorXcd& shape) {
-  const int n = model.elements();
-  const double L = model.length();
-  // Lumped (row-sum) masses per node and component from the consistent mass matrix diagonal.
-  Eigen::VectorXd mdiag = Eigen::VectorXd::Zero(6 * (n + 1));
-  mdiag.segment(6, model.nD()) = model.M.diagonal();
+namespace {
+/// What label_mode needs of a model besides the shape, computed once per sweep: the lumped
+/// (diagonal) masses per node and component, and each node's mirror image s -> L - s as a node
+/// k and a linear weight w between nodes k and k + 1.
+struct LabelTables {
+  Eigen::VectorXd mdiag;         ///< consistent-mass diagonal at all 6(N+1) dofs (0 at the hubs)
+  std::vector<int> mirror_k;     ///< per node: the element the mirror point lies in [-]
+  std::vector<double> mirror_w;  ///< per node: its position in that element, 0 to 1 [-]
+  explicit LabelTables(const beam::BeamModel& model) {
+    const int n = model.elements();
+    const double L = model.length();
+    mdiag = Eigen::VectorXd::Zero(6 * (n + 1));
+    mdiag.segment(6, model.nD()) = model.M.diagonal();
+    // On a mesh symmetric about mid-span the mirror of node i is node N - i; otherwise
+    // interpolate linearly.
+    const auto& sn = model.s_node;
+    mirror_k.resize(static_cast<std::size_t>(n + 1));
+    mirror_w.resize(mirror_k.size());
+    for (int i = 0; i <= n; ++i) {
+      const double s = L - sn[static_cast<std::size_t>(i)];
+      if (std::abs(sn[static_cast<std::size_t>(n - i)] - s) <= 1e-12 * L) {
+        mirror_k[static_cast<std::size_t>(i)] = std::min(n - i, n - 1);
+        mirror_w[static_cast<std::size_t>(i)] = n - i == n ? 1.0 : 0.0;
+        continue;
+      }
+      auto it = std::upper_bound(sn.begin() + 1, sn.end() - 1, s);
+      const auto k = static_cast<int>(it - sn.begin()) - 1;
+      mirror_k[static_cast<std::size_t>(i)] = k;
+      mirror_w[static_cast<std::size_t>(i)] =
+          (s - sn[static_cast<std::size_t>(k)]) /
+          (sn[static_cast<std::size_t>(k + 1)] - sn[static_cast<std::size_t>(k)]);
+    }
+  }
+};
+
+ModeLabel label_with(const LabelTables& tab, const Eigen::VectorXcd& shape) {
+  const auto n = static_cast<int>(tab.mirror_k.size()) - 1;
+  const Eigen::VectorXd& mdiag = tab.mdiag;
   const int comps[4] = {beam::kU, beam::kV, beam::kW, beam::kAlpha};
   const double parity_sign[6] = {+1.0, -1.0, +1.0, -1.0, -1.0, +1.0};  // u chi1 v chi2 w alpha
   ModeLabel lab;
@@ -60,30 +93,12 @@ ModeLabel label_mode(const beam::BeamModel& model, const Eigen::VectorXcd& shape
   }
   static const char* kFamily[4] = {"flatwise", "edgewise", "axial", "torsional"};
   lab.family = kFamily[best];
-  // Parity: correlate each component with its mirror image s -> L - s. On a mesh symmetric about
-  // mid-span the mirror of node i is node N - i; otherwise interpolate linearly.
-  const auto& sn = model.s_node;
-  std::vector<int> mirror_k(static_cast<std::size_t>(n + 1));
-  std::vector<double> mirror_w(mirror_k.size());
-  for (int i = 0; i <= n; ++i) {
-    const double s = L - sn[static_cast<std::size_t>(i)];
-    if (std::abs(sn[static_cast<std::size_t>(n - i)] - s) <= 1e-12 * L) {
-      mirror_k[static_cast<std::size_t>(i)] = std::min(n - i, n - 1);
-      mirror_w[static_cast<std::size_t>(i)] = n - i == n ? 1.0 : 0.0;
-      continue;
-    }
-    auto it = std::upper_bound(sn.begin() + 1, sn.end() - 1, s);
-    const auto k = static_cast<int>(it - sn.begin()) - 1;
-    mirror_k[static_cast<std::size_t>(i)] = k;
-    mirror_w[static_cast<std::size_t>(i)] =
-        (s - sn[static_cast<std::size_t>(k)]) /
-        (sn[static_cast<std::size_t>(k + 1)] - sn[static_cast<std::size_t>(k)]);
-  }
+  // Parity: correlate each component with its mirror image s -> L - s.
   std::complex<double> corr = 0.0;
   double norm = 0.0;
   for (int i = 0; i <= n; ++i) {
-    const int k = mirror_k[static_cast<std::size_t>(i)];
-    const double w = mirror_w[static_cast<std::size_t>(i)];
+    const int k = tab.mirror_k[static_cast<std::size_t>(i)];
+    const double w = tab.mirror_w[static_cast<std::size_t>(i)];
     for (int c = 0; c < 6; ++c) {
       const double m = mdiag(6 * i + c);
       const std::complex<double> x = shape(6 * i + c);
@@ -95,6 +110,11 @@ ModeLabel label_mode(const beam::BeamModel& model, const Eigen::VectorXcd& shape
   lab.parity = norm > 0.0 ? corr.real() / norm : 0.0;
   lab.symmetry = lab.parity > 0.5 ? "symmetric" : (lab.parity < -0.5 ? "antisymmetric" : "mixed");
   return lab;
+}
+}  // namespace
+
+ModeLabel label_mode(const beam::BeamModel& model, const Eigen::VectorXcd& shape) {
+  return label_with(LabelTables(model), shape);
 }
 
 CampbellResult campbell_sweep(const beam::BeamModel& model, const CampbellSettings& settings) {
@@ -113,6 +133,7 @@ CampbellResult campbell_sweep(const beam::BeamModel& model, const CampbellSettin
       settings.continuation && !settings.dense ? std::max(1, settings.continuation_chunk) : 1;
   const long items = (ns + chunk - 1) / chunk;
   std::exception_ptr failure;
+  const LabelTables label_tables(model);
 #ifdef VAWT_HAVE_OPENMP
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
 #pragma omp parallel num_threads(threads)
@@ -132,7 +153,7 @@ CampbellResult campbell_sweep(const beam::BeamModel& model, const CampbellSettin
           ModalResult& r = results[static_cast<std::size_t>(k)];
           r = settings.dense ? solve_dense(model, omega, ms) : solver->solve(omega, ms);
           for (const Mode& m : r.modes) {
-            labels[static_cast<std::size_t>(k)].push_back(label_mode(model, m.shape).text());
+            labels[static_cast<std::size_t>(k)].push_back(label_with(label_tables, m.shape).text());
           }
           finished[static_cast<std::size_t>(k)] = 1;
         }
@@ -167,32 +188,39 @@ CampbellResult campbell_sweep(const beam::BeamModel& model, const CampbellSettin
     }
   }
   out.tracked.resize(static_cast<std::size_t>(nt));
-  // the tracked shapes of the previous speed and M times their D rows (kept, not recomputed)
-  std::vector<Eigen::VectorXcd> prev(static_cast<std::size_t>(nt)), prev_M(prev.size());
-  std::vector<Eigen::VectorXcd> cand, Mcand;
+  // The MACs of a speed as block products (one sparse product with the candidates' real and
+  // imaginary parts side by side, one complex GEMM with the previous tracked shapes) instead of
+  // one product and dot per pair: the same sums, rounded in another order.
+  const Eigen::Index nD = model.nD();
+  Eigen::MatrixXd prev(nD, 2 * nt);  // [Re, Im] of the tracked shapes' D rows, previous speed
+  Eigen::VectorXd prev_n(nt);        // their x^H M x
+  Eigen::MatrixXd parts, Mparts;
   for (long k = 0; k < solved; ++k) {
     const ModalResult& r = results[static_cast<std::size_t>(k)];
     std::vector<int> pick(static_cast<std::size_t>(nt));
     std::vector<double> conf(static_cast<std::size_t>(nt), 1.0);
     const auto nc = static_cast<Eigen::Index>(r.modes.size());
-    const Eigen::Index nD = model.nD();
-    cand.resize(static_cast<std::size_t>(nc));
-    Mcand.resize(cand.size());
-    for (std::size_t c = 0; c < cand.size(); ++c) {
-      cand[c] = r.modes[c].shape.segment(6, nD);
-      Mcand[c] = mass_times(model, r.modes[c].shape);
+    parts.resize(nD, 2 * nc);
+    for (Eigen::Index c = 0; c < nc; ++c) {
+      const auto x = r.modes[static_cast<std::size_t>(c)].shape.segment(6, nD);
+      parts.col(c) = x.real();
+      parts.col(nc + c) = x.imag();
     }
+    Mparts = detail::block_product(model.M, parts);
+    Eigen::VectorXd cand_n(nc);  // x^H M x = xr^T M xr + xi^T M xi
+    for (Eigen::Index c = 0; c < nc; ++c)
+      cand_n(c) = parts.col(c).dot(Mparts.col(c)) + parts.col(nc + c).dot(Mparts.col(nc + c));
     if (k == 0) {
       for (int j = 0; j < nt; ++j)
         pick[static_cast<std::size_t>(j)] = j;
     } else {
+      // a^H M b from one real product of the parts: [ar ai]^T [Mbr Mbi]
+      const Eigen::MatrixXd W = prev.transpose() * Mparts;
       Eigen::MatrixXd macs(nt, nc);
       for (int j = 0; j < nt; ++j) {
-        const Eigen::VectorXcd a = prev[static_cast<std::size_t>(j)].segment(6, nD);
         for (Eigen::Index c = 0; c < nc; ++c) {
-          macs(j, c) =
-              mac_with(a, prev_M[static_cast<std::size_t>(j)], cand[static_cast<std::size_t>(c)],
-                       Mcand[static_cast<std::size_t>(c)]);
+          const std::complex<double> ab(W(j, c) + W(nt + j, nc + c), W(j, nc + c) - W(nt + j, c));
+          macs(j, c) = std::norm(ab) / (prev_n(j) * cand_n(c));
         }
       }
       pick = detail::min_cost_assignment(1.0 - macs.array());
@@ -200,18 +228,18 @@ CampbellResult campbell_sweep(const beam::BeamModel& model, const CampbellSettin
         conf[static_cast<std::size_t>(j)] = macs(j, pick[static_cast<std::size_t>(j)]);
     }
     for (int j = 0; j < nt; ++j) {
-      const Mode& m = r.modes[static_cast<std::size_t>(pick[static_cast<std::size_t>(j)])];
+      const int c = pick[static_cast<std::size_t>(j)];
+      const Mode& m = r.modes[static_cast<std::size_t>(c)];
       TrackedMode& t = out.tracked[static_cast<std::size_t>(j)];
       t.omega.push_back(m.omega);
       t.damping.push_back(m.damping_ratio);
       t.confidence.push_back(conf[static_cast<std::size_t>(j)]);
       t.kind.push_back(m.kind);
-      t.label.push_back(labels[static_cast<std::size_t>(k)]
-                              [static_cast<std::size_t>(pick[static_cast<std::size_t>(j)])]);
-      t.index.push_back(pick[static_cast<std::size_t>(j)]);
-      prev[static_cast<std::size_t>(j)] = m.shape;
-      prev_M[static_cast<std::size_t>(j)] =
-          Mcand[static_cast<std::size_t>(pick[static_cast<std::size_t>(j)])];
+      t.label.push_back(labels[static_cast<std::size_t>(k)][static_cast<std::size_t>(c)]);
+      t.index.push_back(c);
+      prev.col(j) = parts.col(c);
+      prev.col(nt + j) = parts.col(nc + c);
+      prev_n(j) = cand_n(c);
     }
   }
   if (settings.keep_modes) out.modes = std::move(results);

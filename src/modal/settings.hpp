@@ -42,12 +42,14 @@ struct CampbellSettings {
   /// continuation_chunk consecutive speeds starts cold and continues from the previous speeds'
   /// modes (block shift-invert steps and a Rayleigh-Ritz projection, with the residual checks;
   /// a speed that fails them is solved cold); the runs are independent, so the results do not
-  /// depend on the thread count. Off by default (the cold path is the reference): measured about
-  /// 1.7x faster on the 17-m sweep, eigenvalues equal to 1e-11 (BENCHMARKS.md).
+  /// depend on the thread count. Off by default here (the cold path is the library's reference;
+  /// vawt-modal turns it on: io::ModalConfig::continuation): measured about 2x less CPU on the
+  /// 17-m sweep, eigenvalues equal to 1e-11 (BENCHMARKS.md).
   bool continuation = false;
-  /// Speeds per continuation run [-]: each run starts with a cold solve; 31 makes the 121-speed
-  /// sweep 4 runs, 2 per thread on 2 threads.
-  int continuation_chunk = 31;
+  /// Speeds per continuation run [-]: each run starts with a cold solve (about 5 continued
+  /// solves' cost); 61 makes the 121-speed sweep 2 runs, one per thread on 2 threads (31: 4 runs,
+  /// 4 % more CPU, for machines with more cores).
+  int continuation_chunk = 61;
   /// Hand back every speed's solved modes, shapes included (CampbellResult::modes): the sweep
   /// holds them until tracking anyway, so asking costs no solve and no extra peak memory; off,
   /// the result is the same less that field.

@@ -145,9 +145,9 @@ TEST(Engine, AsymmetricBladeUsesTheWholeSystem) {
 TEST(Campbell, ContinuationEqualsTheColdSweep) {
   // The continuation path (eigen_solver.cpp, continue_at: block shift-invert steps from the
   // previous speeds' modes, Rayleigh-Ritz, residual checks) against the cold Arnoldi path on the
-  // same sweep: the shell blade with every coupling and Coriolis on, 100-180 rpm by 2 (runs of 31
-  // and 10 speeds: all but the first of a run may come from the continuation; two tracked modes
-  // cross at 148 rpm and two at 176), 10 tracked modes + 2.
+  // same sweep: the shell blade with every coupling and Coriolis on, 100-180 rpm by 2 (one run of
+  // 41 speeds, CampbellSettings::continuation_chunk = 61: all but the first may come from the
+  // continuation; two tracked modes cross at 148 rpm and two at 176), 10 tracked modes + 2.
   // Issue 12: equal to 1e-8. The continuation stops at a backward error of 1e-6, whose eigenvalue
   // error is about its square (Hermitian structure at lambda = i omega); the 1e-8 here is the
   // issue's bound and holds with a margin (3.3e-12 measured on 368 elements). A wrong subspace (a
@@ -186,8 +186,9 @@ TEST(Campbell, ContinuationEqualsTheColdSweep) {
     }
   }
   EXPECT_TRUE(crossing);
-  // and the fast path must be what answered: of the 2 x 39 class solves after the runs' cold
-  // starts, all 78 were continued when this was written; 90 % leaves room for a few fallbacks
+  // and the fast path must be what answered: of the 2 x 40 class solves after the run's cold
+  // start, 78 were continued with runs of 31 (2 x 39 possible); 90 % leaves room for a few
+  // fallbacks
   int continued = 0;
   for (const auto& r : warm.modes)
     continued += r.continued;
