@@ -572,7 +572,7 @@ ModalConfig read_modal(const std::optional<Node>& m) {
   if (!m) return c;
   m->expect_keys({"modes", "rpm_min", "rpm_max", "rpm_step", "coriolis", "stiffening", "softening",
                   "extra_modes", "resonance_margin_percent", "harmonics", "refine",
-                  "refine_tol_rpm"});
+                  "refine_tol_rpm", "continuation"});
   c.modal.modes = m->integer_or("modes", 10, "an integer number of modes (>= 1)");
   c.rpm_min = m->number_or("rpm_min", c.rpm_min, "a rotor speed in rpm (>= 0)");
   c.rpm_max = m->number_or("rpm_max", c.rpm_max, "a rotor speed in rpm");
@@ -585,6 +585,7 @@ ModalConfig read_modal(const std::optional<Node>& m) {
       m->non_negative_or("resonance_margin_percent", 10.0, "a margin in percent (>= 0)");
   c.harmonics = m->integer_or("harmonics", 6, "the highest nP harmonic to check (>= 1)");
   c.refine = m->boolean_or("refine", false);
+  c.continuation = m->boolean_or("continuation", c.continuation);
   c.refine_tol_rpm =
       m->number_or("refine_tol_rpm", c.refine_tol_rpm, "a bracket width in rpm (> 0)");
   m->finish();
@@ -1154,6 +1155,7 @@ modal::CampbellSettings ModalConfig::campbell() const {
   cs.modal = modal;
   cs.extra_modes = extra_modes;
   cs.dense = dense;
+  cs.continuation = continuation;
   cs.threads = threads;
   return cs;
 }
@@ -1285,6 +1287,7 @@ void apply_overrides(Case& c, const Overrides& o) {
   if (o.gravity) c.beam.gravity = core::standard_gravity;
   if (o.no_gravity) c.beam.gravity = 0.0;
   if (o.dense) m.dense = true;
+  if (o.no_continuation) m.continuation = false;
   validate_modal(m, [&](const std::string& key) -> std::string {
     if (key == "rpm_min" && o.rpm_min) return "--rpm-min";
     if (key == "rpm_max" && o.rpm_max) return "--rpm-max";

@@ -44,6 +44,8 @@ struct ModalConfig {
   modal::ModalSettings modal;            ///< modal.modes = number of tracked modes; switches
   int extra_modes = 2;                   ///< solved above the tracked set [-]
   bool dense = false;                    ///< dense reference solver (--dense)
+  bool continuation = true;              ///< continuation over speeds (modal.continuation,
+                                         ///< --no-continuation; modal::CampbellSettings)
   int threads = 0;                       ///< OpenMP threads of the sweep (0: default)
   double resonance_margin_percent = 10;  ///< flag modes closer than this to a harmonic [%]
   int harmonics = 6;                     ///< nP harmonics checked, n = 1..harmonics [-]
@@ -158,6 +160,7 @@ struct Overrides {
   std::optional<int> mesh_elements;                  ///< --mesh-elements
   bool no_coriolis = false, no_stiffening = false, no_softening = false;
   bool no_mass_offset = false, dense = false;
+  bool no_continuation = false;  ///< --no-continuation: a cold Arnoldi solve at every speed
   bool gravity = false, no_gravity = false;  ///< --gravity (standard g), --no-gravity
   // operating point and time stepping (vawt-transient)
   std::optional<double> tsr;                 ///< --tsr [-]

@@ -42,6 +42,12 @@ add_test(NAME tools.errors.vawt-modal
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs_modal.sh $<TARGET_FILE:vawt-modal>
                  ${PROJECT_SOURCE_DIR}/configs/sandia-17m.yaml ${CMAKE_CURRENT_BINARY_DIR}/bad)
 set_tests_properties(tools.errors.vawt-modal PROPERTIES LABELS "unit;tools" TIMEOUT ${_t300})
+add_test(NAME tools.continuation.vawt-modal
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/continuation_modal.sh $<TARGET_FILE:vawt-modal>
+                 ${PROJECT_SOURCE_DIR}/configs/sandia-17m.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/out/continuation)
+set_tests_properties(tools.continuation.vawt-modal PROPERTIES LABELS "verification;tools"
+                     TIMEOUT ${_t300})
 add_test(NAME tools.errors.vawt-transient
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs_transient.sh
                  $<TARGET_FILE:vawt-transient> ${PROJECT_SOURCE_DIR}/configs/sandia-17m.yaml

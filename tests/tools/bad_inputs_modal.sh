@@ -82,6 +82,10 @@ mk refine_tol_key 's/rpm_step: 1/rpm_step: 1\n  refine: true\n  refine_tol_rpm: 
 check refine_tol_key "refine_tol_key.yaml: modal.refine_tol_rpm" -- "$work/refine_tol_key.yaml"
 mk refine_not_bool 's/rpm_step: 1/rpm_step: 1\n  refine: maybe/'
 check refine_not_bool "refine_not_bool.yaml: modal.refine" -- "$work/refine_not_bool.yaml"
+# issue 12 item 3: modal.continuation is true or false
+mk continuation_not_bool 's/rpm_step: 1/rpm_step: 1\n  continuation: often/'
+check continuation_not_bool "continuation_not_bool.yaml: modal.continuation" -- \
+  "$work/continuation_not_bool.yaml"
 
 # SIGINT in the sweep (a long one: 6001 speeds): exit 130, the speeds solved written and marked
 # partial, no staging folder left; the speeds kept an unbroken run from the first

@@ -48,6 +48,8 @@ int main(int argc, char** argv) {
                "gravity along the axis (9.80665 m/s^2): its static load and tension");
   app.add_flag("--no-gravity", o.no_gravity, "no gravity, whatever structure.gravity_mps2 says");
   app.add_flag("--dense", o.dense, "use the dense reference eigensolver (small meshes)");
+  app.add_flag("--no-continuation", o.no_continuation,
+               "solve every speed of the sweep cold (no continuation from the previous speeds)");
   app.add_option("--sensitivity", sensitivity_keys,
                  "a numeric config key (e.g. section.chord_m, rotor.rotor_speed_rpm): the "
                  "derivatives of the operating modes' frequencies and damping ratios with respect "
