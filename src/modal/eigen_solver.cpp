@@ -619,11 +619,15 @@ void extrapolated_start(const ClassSolver& cs, double omega, Eigen::MatrixXcd& X
       phase[a] = ip / std::abs(ip);  // H_c's phase to x0's
     }
     if (!matched) continue;
-    X.col(j) *= w[0];
     lam(j) = w[0] * l0;
-    for (std::size_t a = 1; a < h; ++a) {
-      X.col(j) += (w[a] * phase[a]) * cs.hist_d[a].col(match[a]);
+    for (std::size_t a = 1; a < h; ++a)
       lam(j) += w[a] * cs.hist_lambda[a](match[a]);
+    // one pass over the column (the history is about 0.5 MB per system, mostly outside L1)
+    if (h == 3) {
+      X.col(j) = w[0] * x0 + (w[1] * phase[1]) * cs.hist_d[1].col(match[1]) +
+                 (w[2] * phase[2]) * cs.hist_d[2].col(match[2]);
+    } else {
+      X.col(j) = w[0] * x0 + (w[1] * phase[1]) * cs.hist_d[1].col(match[1]);
     }
   }
 }
