@@ -2,7 +2,7 @@
 //   vawt-modal CONFIG --out DIR [--rpm-min A --rpm-max B --rpm-step C] [--modes N]
 //              [--no-coriolis] [--no-stiffening] [--mesh-elements N] [--plot]
 //              [--sensitivity KEY ... [--sensitivity-rpm LIST]] [--set KEY=VALUE ...]
-//              [--refine [--refine-tol-rpm X]]
+//              [--refine [--refine-tol-rpm X]] [--no-continuation]
 // Exit status: 0 done, 2 bad input, 3 numerical failure, 130 interrupted (the speeds solved are
 // written, summary.json says partial).
 #include <iostream>
