@@ -594,16 +594,19 @@ void TreeSum::build(const FilamentSet& filaments) {
       nd.alpha_abs = aa;
     }
   }
-  // the strength criterion's reference: the mean of |alpha| / rho^2 over the leaves
-  double s = 0.0;
-  std::size_t leaves = 0;
+  // the strength criterion's reference: the median of |alpha| / rho^2 over the leaves
+  std::vector<double>& sv = w.sorted;
+  sv.clear();
   for (const Node& nd : nodes_) {
-    if (nd.children == 0 && nd.radius > 0.0) {
-      s += nd.alpha_abs / (nd.radius * nd.radius);
-      ++leaves;
-    }
+    if (nd.children == 0 && nd.radius > 0.0) sv.push_back(nd.alpha_abs / (nd.radius * nd.radius));
   }
-  strength_ref_ = leaves > 0 ? s / static_cast<double>(leaves) : 0.0;
+  if (sv.empty()) {
+    strength_ref_ = 0.0;
+  } else {
+    const auto mid = sv.begin() + static_cast<std::ptrdiff_t>(sv.size() / 2);
+    std::nth_element(sv.begin(), mid, sv.end());
+    strength_ref_ = *mid;
+  }
   stats_.build_seconds += seconds_since(t0);
 }
 

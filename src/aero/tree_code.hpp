@@ -33,21 +33,24 @@
 ///     = 2,
 /// and, with the strength criterion (`criterion`, the default), if also the truncation term of its
 /// error bound at dist (E_c below, its first term) is under
-///     eps = s (p + 2) theta^(p+3) / (1 - theta)^2,   s = the mean of |alpha|_c / rho^2 over the
+///     eps = s (p + 2) theta^(p+3) / (1 - theta)^2,   s = the median of |alpha|_c / rho^2 over the
 ///     leaves,
-/// i.e. the bound of a cell of the mean strength at the geometric limit rho = theta dist; then
+/// i.e. the bound of a cell of the median strength at the geometric limit rho = theta dist; then
 /// theta_g = min(theta_max, 1.5 theta): a weak cell may be taken from nearer than theta allows,
 /// by at most 1.5 times the geometric ratio (at the default 0.85 the cap 0.95 binds; below it
 /// the factor keeps a small theta a small geometric ratio). The geometric criterion (Barnes-Hut
-/// with the core term) takes theta_g = theta alone. The mean (over the leaves, of |alpha| /
-/// rho^2) was measured against the median and sum |alpha| / sum rho^2 on the 17-m reference wake:
-/// at theta 0.8, rms errors 6.2e-3, 5.8e-3, 6.5e-3 for 0.112, 0.117, 0.115 s of sums. Otherwise the
+/// with the core term) takes theta_g = theta alone. The median (over the leaves, of |alpha| /
+/// rho^2; a few small leaves cannot move it) was measured against the mean: on the two wakes of
+/// the test below at theta 0.85 it gives smaller largest and rms errors for the same work
+/// (VDART3 8.1e-3 and 3.7e-3 against 8.9e-3 and 4.1e-3, the 17-m 1.52e-2 and 8.5e-3 against
+/// 1.58e-2 and 8.9e-3); on the 17-m reference wake at 0.8, the median, the mean and sum |alpha|
+/// / sum rho^2 gave rms errors 5.8e-3, 6.2e-3, 6.5e-3 for 0.117, 0.112, 0.115 s. Otherwise the
 /// cell's children are visited; a leaf that is not accepted is summed directly with the regularized
 /// kernel of aero/biot_savart_kernel.hpp. theta = 0 accepts nothing: the direct sum in another
 /// order (equal to round-off). The strength term lets weak cells (an old wake's, a blade root's) be
 /// summed from nearer and keeps strong ones (the tip vortices, the newest rows) farther: on a 17-m
-/// and a VDART3 wake at theta 0.85 it takes 8 % and 14 % less work than the geometric criterion for
-/// the same rms error and a smaller largest one
+/// and a VDART3 wake at theta 0.85 it takes 8 % and 14 % less work than the geometric criterion,
+/// with smaller largest and rms errors
 /// (TreeCode.StrengthCriterionTakesLessWorkForTheSameError). The core term keeps the cores'
 /// smoothing out of the expansions where cores are large for the wake's spacing: without it (c = 0)
 /// the error on a VDART3 wake at theta 0.6 is 2.3e-2 of the largest velocity against 8.6e-4 with it
@@ -249,7 +252,7 @@ class TreeSum final : public FarField {
   mutable Scratch scratch_;
   mutable std::vector<ThreadScratch> thread_scratch_;  ///< one per OpenMP thread
   mutable FarFieldStats stats_;
-  double strength_ref_ = 0.0;  ///< the mean of |alpha| / rho^2 over the leaves [m/s]
+  double strength_ref_ = 0.0;  ///< the median of |alpha| / rho^2 over the leaves [m/s]
 };
 
 /// The far field AeroParams asks for: DirectSum or TreeSum at params.wake_theta.

@@ -526,6 +526,8 @@ void write_modal_study(const io::Case& c, const ModalStudy& s, io::Staging& out,
         {"rpm_max", cs.rpm_max},
         {"rpm_step", cs.rpm_step},
         {"modes", cs.modal.modes},
+        {"continuation", cs.continuation && !s.rotor},  // whole-rotor sweeps stay cold
+        {"continued_solves", s.campbell.continued},
         {"solver", cs.dense ? "dense reference (Eigen::EigenSolver)"
                             : "Spectra shift-invert on the sparse descriptor system "
                               "(CHOLMOD LDL^T / UMFPACK)"},

@@ -242,6 +242,8 @@ CampbellResult campbell_sweep(const beam::BeamModel& model, const CampbellSettin
       prev_n(j) = cand_n(c);
     }
   }
+  for (const ModalResult& r : results)
+    out.continued += r.continued;
   if (settings.keep_modes) out.modes = std::move(results);
   return out;
 }

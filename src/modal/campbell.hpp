@@ -39,6 +39,9 @@ struct CampbellResult {
   std::vector<TrackedMode>
       tracked;           ///< one per tracked mode, numbered by frequency at the first speed
   bool stopped = false;  ///< CampbellSettings::stop ended the sweep: fewer speeds than asked
+  /// Systems (mirror classes, or the whole blade) answered by the continuation over all speeds
+  /// (ModalResult::continued; 0 without CampbellSettings::continuation) [-].
+  int continued = 0;
   /// With CampbellSettings::keep_modes: each speed's solve (modal.modes + extra_modes modes, with
   /// their shapes), one per rotor_speed; tracked[j] at speed k is modes[k].modes[index[k]].
   /// Empty otherwise.

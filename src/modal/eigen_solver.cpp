@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "beam/saddle_solver.hpp"
 #include "core/error.hpp"
@@ -575,6 +576,7 @@ void append_columns(RealBasis& b, const Eigen::MatrixXd& td, const Eigen::Matrix
 /// (near a crossing) starts from its newest vector.
 void extrapolated_start(const ClassSolver& cs, double omega, Eigen::MatrixXcd& X,
                         Eigen::VectorXcd& lam) {
+  static_assert(kHistory == 3, "the one-pass vector extrapolation below takes at most 3 speeds");
   X = cs.hist_d.front();
   lam = cs.hist_lambda.front();
   const std::size_t h = cs.hist_d.size();
@@ -820,7 +822,7 @@ bool continue_at(ClassSolver& cs, const SpeedOperators& ops, int n_elem, double 
     H.topRightCorner(k, k) = R;
     H.bottomLeftCorner(k, k) = -R.transpose();
     H.bottomRightCorner(k, k) = -Cp;
-    const SkewEigen es(H);
+    const SkewEigen es(std::move(H));
     if (!es.ok()) return false;
     // i H z = mu z: lambda = -i mu; the positive-frequency members have mu < 0
     std::vector<Eigen::Index> pos;

@@ -48,7 +48,7 @@ struct CampbellSettings {
   bool continuation = false;
   /// Speeds per continuation run [-]: each run starts with a cold solve (about 5 continued
   /// solves' cost); 61 makes the 121-speed sweep 2 runs, one per thread on 2 threads (31: 4 runs,
-  /// 4 % more CPU, for machines with more cores).
+  /// measured 4 % more CPU on 2 threads, BENCHMARKS.md; more runs to share on more cores).
   int continuation_chunk = 61;
   /// Hand back every speed's solved modes, shapes included (CampbellResult::modes): the sweep
   /// holds them until tracking anyway, so asking costs no solve and no extra peak memory; off,

@@ -146,7 +146,7 @@ TEST(TreeCode, ErrorFallsWithThetaAndStaysBelowTheBound) {
   std::printf("random cloud, 20 000 segments x 2000 targets: max |du| / max |u|\n");
   std::printf("theta   order 0    order 1    order 2    (work / direct, order 1)\n");
   double prev[3] = {1e300, 1e300, 1e300};
-  for (double theta : {0.85, 0.8, 0.6, 0.5, 0.4, 0.3, 0.2}) {
+  for (double theta : {0.8, 0.6, 0.5, 0.4, 0.3, 0.2}) {
     std::printf("%.2f ", theta);
     double work = 0.0;
     for (int order : {0, 1, 2}) {
@@ -178,7 +178,10 @@ TEST(TreeCode, ErrorFallsWithThetaAndStaysBelowTheBound) {
   o.theta = aero::AeroParams{}.wake_theta;
   aero::TreeSum model_default(o);
   model_default.build(c.f);
-  EXPECT_LT(max_rel(sum(model_default, c.x, c.y, c.z, 2), ref), 1e-2);
+  const double e_default = max_rel(sum(model_default, c.x, c.y, c.z, 2), ref);
+  std::printf("the model's default (theta %.2f, leaves of %zu): %.2e\n", o.theta, o.leaf_size,
+              e_default);
+  EXPECT_LT(e_default, 1e-2);
 }
 
 TEST(TreeCode, ThreadCountIndependent) {
@@ -275,10 +278,10 @@ TEST(TreeCode, RealWake) {
     EXPECT_LT(e, prev) << theta;
     prev = e;
     if (theta == 0.5) {
-      EXPECT_LT(e, 1e-3);  // TreeOptions' default: its stated bound on a real wake (8.2e-4)
+      EXPECT_LT(e, 1e-3);  // TreeOptions' default: its stated bound on a real wake (5.1e-4)
     }
     if (theta == aero::AeroParams{}.wake_theta) {
-      EXPECT_LT(e, 1e-2);  // the model's default at the wake nodes: its stated bound (8.9e-3)
+      EXPECT_LT(e, 1e-2);  // the model's default at the wake nodes: its stated bound (8.1e-3)
     }
   }
   EXPECT_LT(prev, 1e-12);  // theta 0: round-off
@@ -302,11 +305,9 @@ Cloud sandia17m_wake(int steps) {
 // The strength criterion (TreeOptions::criterion, tree_code.hpp) against the geometric one on two
 // real wakes. At the model's default theta (0.85): less work (pair and expansion evaluations), a
 // largest error no larger, an rms error within 5 % (measured: work 0.86 and 0.92 of the geometric
-// criterion's, largest error 0.58 and 0.89 of it, rms 1.007 and 0.98 of it; the geometric
-// criterion reaches the strength criterion's rms at theta 0.8, with 1.26 and 1.19 times its
-// work), and the stated bounds (README): 1e-2 of the largest velocity on VDART3's wake, 2e-2 on
-// the 17-m's. At the load points' theta (0.3) and TreeOptions' default (0.5) the figures are
-// printed for BENCHMARKS.md.
+// criterion's, largest error 0.53 and 0.86 of it, rms 0.90 and 0.92 of it), and the stated
+// bounds (README): 1e-2 of the largest velocity on VDART3's wake, 2e-2 on the 17-m's. At the load
+// points' theta (0.3) and TreeOptions' default (0.5) the figures are printed for BENCHMARKS.md.
 TEST(TreeCode, StrengthCriterionTakesLessWorkForTheSameError) {
   for (int which = 0; which < 2; ++which) {
     const Cloud c = which == 0 ? vdart3_wake(216) : sandia17m_wake(200);

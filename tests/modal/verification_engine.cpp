@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "beam/mixed_system.hpp"
 #include "core/units.hpp"
@@ -161,6 +162,7 @@ TEST(Campbell, ContinuationEqualsTheColdSweep) {
   cs.keep_modes = true;
   const auto cold = modal::campbell_sweep(m, cs);
   cs.continuation = true;
+  cs.continuation_chunk = 15;  // 41 speeds: 3 runs, so that the thread check below crosses them
   const auto warm = modal::campbell_sweep(m, cs);
   ASSERT_EQ(cold.tracked.size(), warm.tracked.size());
   for (std::size_t j = 0; j < cold.tracked.size(); ++j) {
@@ -186,21 +188,23 @@ TEST(Campbell, ContinuationEqualsTheColdSweep) {
     }
   }
   EXPECT_TRUE(crossing);
-  // and the fast path must be what answered: of the 2 x 40 class solves after the run's cold
-  // start, 78 were continued with runs of 31 (2 x 39 possible); 90 % leaves room for a few
-  // fallbacks
+  // and the fast path must be what answered: of the 2 x 38 class solves after the runs' cold
+  // starts, 76 were continued (measured); 90 % leaves room for a few fallbacks
   int continued = 0;
   for (const auto& r : warm.modes)
     continued += r.continued;
   for (const auto& r : cold.modes)
     EXPECT_EQ(r.continued, 0);
-  EXPECT_GE(continued, 70);
+  std::printf("continued class solves: %d of 76\n", continued);
+  EXPECT_GE(continued, 68);
   // and the continuation runs are independent of the thread count: bitwise equal
-  cs.threads = 2;
-  const auto warm2 = modal::campbell_sweep(m, cs);
-  for (std::size_t j = 0; j < warm.tracked.size(); ++j) {
-    for (std::size_t k = 0; k < warm.rotor_speed.size(); ++k)
-      EXPECT_EQ(warm.tracked[j].omega[k], warm2.tracked[j].omega[k]);
+  for (int threads : {2, 3}) {
+    cs.threads = threads;
+    const auto warm2 = modal::campbell_sweep(m, cs);
+    for (std::size_t j = 0; j < warm.tracked.size(); ++j) {
+      for (std::size_t k = 0; k < warm.rotor_speed.size(); ++k)
+        EXPECT_EQ(warm.tracked[j].omega[k], warm2.tracked[j].omega[k]) << threads << " threads";
+    }
   }
 }
 

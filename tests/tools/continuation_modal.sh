@@ -21,7 +21,13 @@ grep -q '^  continuation: false$' "$work/cold.yaml" || { echo "could not set mod
 cmp "$work/cold/campbell.csv" "$work/cold-key/campbell.csv" ||
   { echo "modal.continuation: false and --no-continuation differ"; exit 1; }
 python3 - "$work/warm/campbell.csv" "$work/cold/campbell.csv" <<'PY'
-import csv, sys
+import csv, json, os, sys
+# the default is the continuation, and it answered (61 speeds, 2 mirror classes, one cold start:
+# 120 possible, 104 measured; 80 % leaves room for a few more fallbacks); the flag turns it off
+ws = json.load(open(os.path.join(os.path.dirname(sys.argv[1]), "summary.json")))["settings"]
+cs = json.load(open(os.path.join(os.path.dirname(sys.argv[2]), "summary.json")))["settings"]
+assert ws["continuation"] is True and ws["continued_solves"] >= 96, ws
+assert cs["continuation"] is False and cs["continued_solves"] == 0, cs
 warm = list(csv.DictReader(open(sys.argv[1])))
 cold = list(csv.DictReader(open(sys.argv[2])))
 assert len(warm) == len(cold) == 61 * 10, (len(warm), len(cold))

@@ -1,13 +1,15 @@
 #pragma once
 /// \file
-/// Products of a real sparse matrix with a block of dense columns, Y = A X (and Y += A X, Y = A^T
-/// X), evaluated with the block's rows contiguous (row-major copies of X and Y): Eigen's kernel for
+/// Products of a real sparse matrix with a block of dense columns, Y = A X (and Y = A X + B Z),
+/// evaluated with the block's rows contiguous (row-major copies of X and Y): Eigen's kernel for
 /// a column-major sparse A then updates a whole row of Y per non-zero, vectorized across the
 /// columns, instead of one scattered scalar update per non-zero and column. Measured on a 17-m
 /// mirror class (1101 rows, 3291 non-zeros in M, 18 columns; `bench_modal 0 products`): 49-53 us
-/// column-major, 18 us for the row-major product itself, 36 us with the two copies. Each entry of
-/// Y is accumulated over the same non-zeros in the same order either way, so the results are the
-/// same bits (the benchmark prints the difference: 0).
+/// column-major, 18 us for the row-major product itself, 36 us with the two copies. For a
+/// column-major A each entry of Y is accumulated over the same non-zeros in the same order either
+/// way, so the results are the same bits (the benchmark prints the difference: 0); a transposed
+/// (row-major) operand, as K_FD^T in the continuation, is summed in another order: equal to
+/// round-off.
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 

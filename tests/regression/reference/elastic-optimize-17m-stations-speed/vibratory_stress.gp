@@ -5,6 +5,6 @@ set grid
 set xlabel 'wind speed [mph]'
 set ylabel 'vibratory stress [psi]'
 plot '-' w lp pt 7 lw 2 title 'vawt aeroelastic'
-17.8955 702.917
+17.8955 702.916
 26.8432 1662.56
 e

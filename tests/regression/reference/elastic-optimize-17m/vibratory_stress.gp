@@ -5,6 +5,6 @@ set grid
 set xlabel 'wind speed [mph]'
 set ylabel 'vibratory stress [psi]'
 plot '-' w lp pt 7 lw 2 title 'vawt aeroelastic'
-17.8955 711.295
+17.8955 711.294
 26.8432 1829.97
 e

@@ -7,9 +7,9 @@ set ylabel 'Miner damage per year [-]'
 set logscale y
 set key outside right
 plot '-' w lp pt 7 lw 2 title 'root_te', '-' w lp pt 7 lw 2 title 's0.5_te'
-8 1.50648e-11
-12 9.40844e-08
+8 1.50646e-11
+12 9.40864e-08
 e
-8 1.03343e-20
-12 1.21033e-17
+8 1.0334e-20
+12 1.21037e-17
 e

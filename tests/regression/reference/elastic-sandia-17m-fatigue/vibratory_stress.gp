@@ -6,5 +6,5 @@ set xlabel 'wind speed [mph]'
 set ylabel 'vibratory stress [psi]'
 plot '-' w lp pt 7 lw 2 title 'vawt aeroelastic'
 17.8955 1571.03
-26.8432 3640.65
+26.8432 3640.66
 e

@@ -5,6 +5,6 @@ set grid
 set xlabel 'wind speed [mph]'
 set ylabel 'vibratory stress [psi]'
 plot '-' w lp pt 7 lw 2 title 'vawt aeroelastic'
-17.8955 698.537
-26.8432 1968.82
+17.8955 698.533
+26.8432 1968.78
 e

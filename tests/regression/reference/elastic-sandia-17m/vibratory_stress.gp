@@ -5,6 +5,6 @@ set grid
 set xlabel 'wind speed [mph]'
 set ylabel 'vibratory stress [psi]'
 plot '-' w lp pt 7 lw 2 title 'vawt aeroelastic'
-17.8955 1446.77
-26.8432 2404.93
+17.8955 1446.78
+26.8432 2404.64
 e

@@ -6,5 +6,5 @@ set ylabel 'CP (last revolution) [-]'
 set grid
 plot '-' w lp pt 7 lw 2 title 'vawt free-vortex model'
 3 0.275958
-4.5 0.465661
+4.5 0.46566
 e

@@ -6,5 +6,5 @@ set ylabel 'CP (last revolution) [-]'
 set grid
 plot '-' w lp pt 7 lw 2 title 'vawt free-vortex model'
 3 0.216835
-4.5 0.38332
+4.5 0.383319
 e

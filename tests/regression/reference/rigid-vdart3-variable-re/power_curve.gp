@@ -5,6 +5,6 @@ set xlabel 'tip-speed ratio R Omega / U [-]'
 set ylabel 'CP (last revolution) [-]'
 set grid
 plot '-' w lp pt 7 lw 2 title 'vawt free-vortex model'
-3 0.204112
-4.5 0.58626
+3 0.204115
+4.5 0.586273
 e
