@@ -1,10 +1,14 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
+
 #include <algorithm>
+#include <complex>
 #include <numeric>
 #include <random>
 
 #include "modal/detail/hungarian.hpp"
+#include "modal/detail/skew_eigen.hpp"
 #include "modal/eigen_solver.hpp"
 #include "modal/resonance.hpp"
 #include "test_util.hpp"
@@ -85,4 +89,51 @@ TEST(NormalizeShape, LargestTranslationBecomesOneAndRotationsAreIgnored) {
   EXPECT_NEAR(std::abs(x(10) - C(1, 0)), 0.0, 1e-15);  // round-off of one complex division
   for (const int i : {0, 2, 4, 6, 8, 10})
     EXPECT_LE(std::abs(x(i)), 1.0 + 1e-15);
+}
+
+// detail::SkewEigen (the continuation's projected problem): the eigenvalues of i H for a real
+// skew-symmetric H equal those of Eigen's complex Hermitian solver, come in pairs +-mu, and each
+// vector satisfies i H z = mu z with |z| = 1, on a random H (even order), an odd order (an exact
+// zero eigenvalue), a block-diagonal H (exact zeros in the tridiagonal: the reflections' skipped
+// branches) and a repeated pair (+-w three times). Tolerance 1e-12 |H|: backward-stable
+// reductions of order 36 or less.
+TEST(SkewEigen, EqualsTheComplexHermitianSolver) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> nd;
+  auto random_skew = [&](Eigen::Index n) {
+    Eigen::MatrixXd a(n, n);
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index j = 0; j < n; ++j)
+        a(i, j) = nd(rng);
+    return Eigen::MatrixXd(a - a.transpose());
+  };
+  std::vector<Eigen::MatrixXd> cases{random_skew(36), random_skew(7)};
+  Eigen::MatrixXd blocks = Eigen::MatrixXd::Zero(10, 10);
+  blocks.topLeftCorner(4, 4) = random_skew(4);
+  blocks.bottomRightCorner(6, 6) = random_skew(6);
+  cases.push_back(blocks);
+  Eigen::MatrixXd pairs = Eigen::MatrixXd::Zero(6, 6);
+  for (int k = 0; k < 3; ++k) {
+    pairs(2 * k, 2 * k + 1) = 2.5;
+    pairs(2 * k + 1, 2 * k) = -2.5;
+  }
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(random_skew(6) + Eigen::MatrixXd::Identity(6, 6));
+  const Eigen::MatrixXd Q = qr.householderQ();
+  cases.push_back(Q * pairs * Q.transpose());
+  for (const Eigen::MatrixXd& H : cases) {
+    const Eigen::Index n = H.rows();
+    const double scale = H.norm();
+    const modal::detail::SkewEigen es(H);
+    ASSERT_TRUE(es.ok()) << n;
+    const Eigen::MatrixXcd iH = std::complex<double>(0.0, 1.0) * H.cast<std::complex<double>>();
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> ref(iH);
+    for (Eigen::Index q = 0; q < n; ++q) {
+      const double mu = es.values()(q);
+      EXPECT_NEAR(mu, ref.eigenvalues()(q), 1e-12 * scale) << n << " " << q;
+      EXPECT_NEAR(mu, -es.values()(n - 1 - q), 1e-12 * scale) << n << " " << q;
+      const Eigen::VectorXcd z = es.vector(q);
+      EXPECT_NEAR(z.norm(), 1.0, 1e-12) << n << " " << q;
+      EXPECT_LT((iH * z - mu * z).norm(), 1e-12 * scale) << n << " " << q;
+    }
+  }
 }
