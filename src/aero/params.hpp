@@ -127,7 +127,7 @@ struct AeroParams {
   int threads = 0;  ///< OpenMP threads (0: default) [-]
   /// The older wake's velocity sum: the tree by default (its strength criterion), at theta 0.85
   /// at the wake's nodes and 0.3 at the load points; on the 17-m reference run CP per revolution
-  /// within 0.3 % of the direct sum and the equator loads within 0.6 % (BENCHMARKS.md).
+  /// within 0.2 % of the direct sum and the equator loads within 0.6 % (BENCHMARKS.md).
   WakeSum wake_sum = WakeSum::kTree;
   double wake_theta = 0.85;  ///< the tree's opening parameter theta at the wake's nodes [-]
   /// The tree's opening parameter at the blade's load points (FarField::add_velocities_accurate;
