@@ -16,6 +16,12 @@ import sys
 
 # JSON keys whose values are wall times, rates or counts of work that depend on the machine.
 TIMING_KEYS = re.compile(r"(^|_)(seconds|time_s|run_time_s|structure_time_s|interactions_per_s|time_share)$|^seconds_|^timing$")
+# Counts of a solver's work and iterations (the tree code's pair and expansion evaluations, the
+# circulation solve's iterations and restarts): at a loosened tolerance (--rel above 1e-9, the
+# sanitizer build, whose other optimization level rounds differently) they are not compared, since
+# a cell's accept-or-open decision and a Newton iteration's count switch on round-off near their
+# thresholds; the quantities they produce are still compared. JSON keys, and CSV columns by name.
+COUNT_KEYS = re.compile(r"(^|_)(evaluations|interactions|interactions_per_step|restarts|iterations|iterations_max)$")
 # ABS: an undamped model's damping ratios are round-off (1e-15 to 1e-12, varying with the
 # threads' summation order), so near zero numbers agree to an absolute 1e-10.
 REL, ABS = 1e-9, 1e-10
@@ -32,12 +38,17 @@ def normalize(text, subs):
     return STAGING.sub("<staging>/", text)
 
 
-def strip_timing(node):
+def strip_timing(node, counts=False):
     if isinstance(node, dict):
-        return {k: strip_timing(v) for k, v in node.items() if not TIMING_KEYS.search(k)}
+        return {k: strip_timing(v, counts) for k, v in node.items()
+                if not TIMING_KEYS.search(k) and not (counts and COUNT_KEYS.search(k))}
     if isinstance(node, list):
-        return [strip_timing(v) for v in node]
+        return [strip_timing(v, counts) for v in node]
     return node
+
+
+def loose():
+    return REL > 1e-9
 
 
 def close(a, b):
@@ -71,17 +82,26 @@ def json_diff(a, b, path, exact):
     return None if a == b else f"{path}: {a!r} vs {b!r}"
 
 
-def text_diff(a, b, exact):
+def text_diff(a, b, exact, csv=False):
     if a == b:
         return None
     la, lb = a.splitlines(), b.splitlines()
     if len(la) != len(lb):
         return f"{len(la)} vs {len(lb)} lines"
+    # a CSV file's count columns (COUNT_KEYS) are left out at a loosened tolerance
+    skip = set()
+    if csv and loose() and la:
+        skip = {i for i, h in enumerate(la[0].split(",")) if COUNT_KEYS.search(h.strip())}
     for n, (x, y) in enumerate(zip(la, lb), 1):
         if x == y:
             continue
         if exact:
             return f"line {n}: {x[:120]!r} vs {y[:120]!r}"
+        if skip and n > 1:
+            fx, fy = x.split(","), y.split(",")
+            if len(fx) == len(fy):
+                x = ",".join(v for i, v in enumerate(fx) if i not in skip)
+                y = ",".join(v for i, v in enumerate(fy) if i not in skip)
         tx, ty = NUMBER.split(x), NUMBER.split(y)
         nx, ny = NUMBER.findall(x), NUMBER.findall(y)
         if tx != ty or len(nx) != len(ny):
@@ -133,9 +153,10 @@ def main():
         x = normalize(open(os.path.join(a.reference, f), encoding="utf-8").read(), subs)
         y = normalize(open(os.path.join(a.output, f), encoding="utf-8").read(), subs)
         if f.endswith(".json"):
-            d = json_diff(strip_timing(json.loads(x)), strip_timing(json.loads(y)), f, exact)
+            c = not exact and loose()
+            d = json_diff(strip_timing(json.loads(x), c), strip_timing(json.loads(y), c), f, exact)
         else:
-            d = text_diff(x, y, exact)
+            d = text_diff(x, y, exact, f.endswith(".csv"))
         if d:
             problems.append(f"{f}: {d}")
     compared = len(ref & out)
