@@ -288,14 +288,18 @@ TEST(TreeCode, RealWake) {
 }
 
 namespace {
+/// The 17-m reference case's operating point: 50.6 rpm, TSR 4.36, 40 steps per revolution.
+aero::OperatingPoint sandia17m_op(const aero::AeroParams& p) {
+  const double omega = core::rpm_to_rad_s(50.6);
+  return {omega, p.path->max_radius() * omega / 4.36, core::two_pi / (omega * 40)};
+}
+
 /// A 17-m wake at reduced size (12 elements, 40 steps per revolution) after `steps` steps (direct
 /// sum), as the far field's filaments and its nodes.
 Cloud sandia17m_wake(int steps) {
   aero::AeroParams p = test::sandia17m(12);
   p.wake_sum = aero::WakeSum::kDirect;
-  const double omega = core::rpm_to_rad_s(50.6);
-  const double u = p.path->max_radius() * omega / 4.36;
-  aero::VortexModel m(p, {omega, u, core::two_pi / (omega * 40)});
+  aero::VortexModel m(p, sandia17m_op(p));
   for (int n = 0; n < steps; ++n)
     m.step();
   return cloud_of(m);
@@ -522,9 +526,7 @@ TEST(TreeCode, Sandia17mCpAndLoadsMatchTheDirectSum) {
   // The 17-m reference run at reduced size: 12 elements, 40 steps per revolution, 4 revolutions
   // (the full size, 23 elements, 10 revolutions, is in scripts/bench-wake)
   aero::AeroParams p = test::sandia17m(12);
-  const double omega = core::rpm_to_rad_s(50.6);
-  const double u = p.path->max_radius() * omega / 4.36;
-  compare_tree_direct(p, {omega, u, core::two_pi / (omega * 40)}, 40, 4, "17-m");
+  compare_tree_direct(p, sandia17m_op(p), 40, 4, "17-m");
 }
 
 TEST(FarWake, DropKeepsKelvinAndBoundsTheWake) {
